@@ -92,13 +92,18 @@ def _comment_gives(p: P.Parameter, comment: str) -> dict[str, bool]:
 
 
 @pytest.mark.parametrize("stem", _with_parameters())
-def test_a_later_cell_activates_the_parameters(stem: str) -> None:
+def test_a_later_cell_builds_the_page_inputs(stem: str) -> None:
+    """The cell after the parameters cell passes every parameter to the page's inputs (``Inputs.build(name=name)``)."""
     cells = _cells(stem)
     later = "\n".join(c.source for c in cells[_tagged(stem)[0] + 1 :] if c.cell_type == "code")
-    assert re.search(rf"use\(\s*[\"']{stem}[\"']", later), (
-        f'book/{stem}.ipynb: no cell after the parameters cell calls P.use("{stem}", ...), so the rebuild '
-        "functions would not see a changed value"
+    m = re.search(r"Inputs\.build\(([^)]*)\)", later)
+    assert m, (
+        f"book/{stem}.ipynb: no cell after the parameters cell builds the page's inputs "
+        "(<page>.Inputs.build(name=name, ...)), so its functions would not see a changed value"
     )
+    passed = set(re.findall(r"(\w+)\s*=\s*(\w+)", m.group(1)))
+    missing = [n for n in P.names(stem) if (n, n) not in passed]
+    assert not missing, f"book/{stem}.ipynb: Inputs.build(...) does not pass {missing} from the parameters cell"
 
 
 def _distinctive(v: object) -> bool:

@@ -1,12 +1,15 @@
-"""The replication across chapters: every ledger row rebuilt by its chapter and judged, the scorecard and its counts.
+"""The replication across pages: every ledger row rebuilt by its page and judged, the scorecard and its counts.
 
 ``data/thesis_values.csv`` lists one row per thesis number (see
 :mod:`hoverlib.ledger.rows` for its columns, evidence classes and statuses).
-Each chapter module of :mod:`hoverlib.chapters` registers the functions that
-rebuild its rows (:mod:`hoverlib.ledger.registry`); this module loads the
-chapters, rebuilds every row and judges it (:func:`check_all`), and counts the
-rows per evidence class and status (:func:`summary`), which the scorecard page,
-``make scorecard`` and the landing page all call.
+Each page's chapter module of :mod:`hoverlib.chapters` registers the functions
+that rebuild its rows (:class:`hoverlib.ledger.Chapter`). This module loads a
+row's chapter by the row's id prefix (``ch5.…`` -> :mod:`hoverlib.chapters.ch5`,
+imported on first use, so a few rows need only their own pages), rebuilds the
+rows from each page's default inputs and judges them (:func:`check_all`,
+:func:`scorecard`), and counts them per evidence class and status
+(:func:`summary`), which the scorecard page, ``make scorecard`` and the landing
+page all call.
 
 Run ``python -m hoverlib.replication`` for the scorecard; it exits non-zero
 when a row fails its status, or when a row has no rebuild function.
@@ -22,35 +25,81 @@ from collections.abc import Iterable
 
 import pandas as pd
 
-from hoverlib.ledger import EVIDENCE, STATUSES, Check, check_row, load_ledger, record, registry
+from hoverlib.ledger import EVIDENCE, STATUSES, Chapter, Check, chapter, load_ledger, record, registry
+from hoverlib.ledger.report import format_card
 
-__all__ = ["load_chapters", "registered_ids", "rebuild", "check_all", "scorecard", "summary", "main"]
+__all__ = [
+    "page_of",
+    "load_chapters",
+    "registered_ids",
+    "rebuild",
+    "check_all",
+    "scorecard",
+    "compare",
+    "summary",
+    "main",
+]
 
-_loaded = False
+
+def page_of(row_id: str) -> Chapter:
+    """The page that rebuilds ledger row ``row_id``: its chapter module is imported (once) for the id's prefix.
+
+    Raises
+    ------
+    KeyError
+        If no chapter module of :mod:`hoverlib.chapters` holds the id's prefix.
+    """
+    prefix = row_id.split(".", 1)[0]
+    try:
+        importlib.import_module(f"hoverlib.chapters.{prefix}")
+    except ModuleNotFoundError:
+        raise KeyError(f"ledger row {row_id!r}: no chapter module hoverlib.chapters.{prefix} for its prefix") from None
+    return chapter(prefix)
 
 
 def load_chapters() -> None:
     """Import every chapter module of :mod:`hoverlib.chapters`, so that all their rows are registered."""
-    global _loaded
-    if _loaded:
-        return
     from hoverlib import chapters as pkg
 
     for mod in pkgutil.iter_modules(pkg.__path__):
         importlib.import_module(f"{pkg.__name__}.{mod.name}")
-    _loaded = True
 
 
 def registered_ids() -> list[str]:
-    """Every ledger id that has a rebuild function."""
+    """Every ledger id that has a rebuild function (every chapter loaded)."""
     load_chapters()
     return registry.registered_ids()
 
 
 def rebuild(row_id: str) -> float:
-    """The rebuilt value of ledger row ``row_id`` (calls its registered function)."""
-    load_chapters()
-    return float(registry.registered(row_id)())
+    """The rebuilt value of ledger row ``row_id`` from its page's default inputs."""
+    try:
+        page = page_of(row_id)
+    except KeyError:
+        raise KeyError(f"ledger row {row_id!r} has no rebuild function: no page holds its prefix") from None
+    return page.rebuild(row_id)
+
+
+def _judge(table: pd.DataFrame) -> tuple[pd.DataFrame, list[str]]:
+    """Rebuild and judge the rows of ``table`` (in its order), each by its own page from its default inputs."""
+    groups: dict[str, list[str]] = {}
+    for rid in table["id"]:
+        groups.setdefault(rid.split(".", 1)[0], []).append(rid)
+    cards, failures = [], []
+    for prefix, ids in groups.items():
+        try:
+            card, fails = page_of(ids[0]).card(ids)
+        except KeyError:  # no page holds the prefix: every row fails
+            rows = table[table["id"].isin(ids)]
+            nan = math.nan
+            card = pd.DataFrame.from_records(
+                [record(r, Check(r["id"], nan, nan, nan, nan, False, False, "")) for _, r in rows.iterrows()]
+            )
+            fails = [f"ledger row {rid}: no rebuild function registered (no page has prefix {prefix!r})" for rid in ids]
+        cards.append(card)
+        failures += fails
+    card = pd.concat(cards, ignore_index=True).set_index("id", drop=False).loc[list(table["id"])]
+    return card.reset_index(drop=True), failures
 
 
 def check_all(ledger: pd.DataFrame | None = None) -> tuple[pd.DataFrame, list[str]]:
@@ -61,40 +110,27 @@ def check_all(ledger: pd.DataFrame | None = None) -> tuple[pd.DataFrame, list[st
     """
     table = load_ledger() if ledger is None else ledger
     load_chapters()
-    known = set(registry.registered_ids())
-    failures: list[str] = []
-    records = []
-    for _, row in table.iterrows():
-        rid = row["id"]
-        if rid not in known:
-            failures.append(f"ledger row {rid}: no rebuild function registered in hoverlib.chapters")
-            chk = Check(rid, math.nan, math.nan, math.nan, math.nan, False, False, "")
-        else:
-            try:
-                rebuilt = rebuild(rid)
-            except Exception as exc:  # report, do not hide: the row fails
-                failures.append(f"ledger row {rid}: rebuild raised {type(exc).__name__}: {exc}")
-                rebuilt = math.nan
-            chk = check_row(row, rebuilt)
-            if chk.message:
-                failures.append(chk.message)
-        records.append(record(row, chk))
-    for rid in sorted(known - set(table["id"])):
+    card, failures = _judge(table)
+    for rid in sorted(set(registry.registered_ids()) - set(table["id"])):
         failures.append(f"rebuild function registered for {rid!r}, which is not in the ledger")
-    return pd.DataFrame.from_records(records), failures
+    return card, failures
 
 
 def scorecard(ids: Iterable[str] | None = None) -> pd.DataFrame:
-    """The scorecard of the whole ledger (or of ``ids``), one row per ledger row."""
+    """The scorecard of the whole ledger (or of ``ids``, loading only their pages), one row per ledger row."""
     table = load_ledger()
-    if ids is not None:
-        ids = list(ids)
-        unknown = sorted(set(ids) - set(table["id"]))
-        if unknown:
-            raise KeyError(f"not in the ledger: {unknown}")
-        table = table.set_index("id").loc[ids].reset_index()
-    card, _ = check_all(table)
-    return card
+    if ids is None:
+        return check_all(table)[0]
+    ids = list(ids)
+    unknown = sorted(set(ids) - set(table["id"]))
+    if unknown:
+        raise KeyError(f"not in the ledger: {unknown}")
+    return _judge(table.set_index("id").loc[ids].reset_index())[0]
+
+
+def compare(ids: Iterable[str], *, extra_digits: int = 1) -> pd.DataFrame:
+    """Thesis-vs-rebuilt table of ledger rows ``ids`` of any pages (a page's own rows: its ``compare``)."""
+    return format_card(scorecard(ids), extra_digits=extra_digits)
 
 
 def summary(card: pd.DataFrame | None = None) -> pd.DataFrame:

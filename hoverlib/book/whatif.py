@@ -16,9 +16,9 @@ does three things:
    ``parameters`` cell, into ``build/whatif/<notebook>.ipynb`` (git-ignored;
    the stored outputs in ``book/`` that nbval compares are never written);
 3. rebuilds that chapter's ledger rows (:func:`ledger_ids`) twice, as the
-   scorecard does (:func:`hoverlib.book.replication.check_all`): at the defaults,
-   and inside :func:`hoverlib.thesis.parameters.override` with the reader's values,
-   so that the numbers, not only the notebook, see them. It prints, for each
+   scorecard does (:meth:`hoverlib.ledger.Chapter.card`): from the page's inputs
+   at their defaults, and from the page's inputs with the reader's values, so
+   that the numbers, not only the notebook, see them. It prints, for each
    row, the thesis value, the default rebuilt value, the what-if value, the
    stored status and the status the row would have, marking the rows whose
    status would change (:func:`implied_status`).
@@ -42,6 +42,8 @@ from typing import Any
 
 import pandas as pd
 
+from hoverlib.ledger import page_prefix, page_rows
+from hoverlib.ledger.report import format_card
 from hoverlib.thesis import parameters as P
 
 __all__ = [
@@ -110,29 +112,13 @@ def notebook_path(notebook: str) -> Path:
 
 
 def notebook_prefix(notebook: str) -> str:
-    """The ledger-id prefix of a notebook: ``ch05_static_measurements`` -> ``"ch5"``, ``appD_x`` -> ``"appD"``."""
-    m = _STEM.match(notebook)
-    if not m:
-        raise ValueError(f"{notebook!r} is not a chapter (chNN_...) or appendix (appX_...) notebook stem")
-    return f"ch{int(m['ch'])}" if m["ch"] else f"app{m['app']}"
+    """The ledger-id prefix of a notebook: ``ch05_static_measurements`` -> ``"ch5"`` (:func:`hoverlib.ledger.page_prefix`)."""
+    return page_prefix(notebook)
 
 
 def ledger_ids(notebook: str, ledger: pd.DataFrame | None = None) -> list[str]:
-    """The ledger rows that belong to ``notebook``, in ledger order: the one rule.
-
-    A row belongs to the notebook whose prefix (:func:`notebook_prefix`) is the
-    part of its id before the first dot: ``ch5.t5_1.Q.h+7.a0`` belongs to
-    ``ch05_static_measurements``, ``appD.eq_d24...`` to ``appD_...``. Ledger
-    ids are written that way by every chapter (CONTRIBUTING.md), so a chapter
-    added later needs no edit here. A row that a page shows but that belongs
-    to another chapter (the §4.1.2 cushion rectangle on the Chapter 5 page)
-    belongs to that chapter.
-    """
-    from hoverlib.ledger import load_ledger
-
-    ledger = load_ledger() if ledger is None else ledger
-    prefix = notebook_prefix(notebook)
-    return [rid for rid in ledger["id"] if rid.split(".", 1)[0] == prefix]
+    """The ledger rows that belong to ``notebook``, in ledger order (:func:`hoverlib.ledger.page_rows`, the one rule)."""
+    return page_rows(page_prefix(notebook), ledger)
 
 
 def parse_assignments(notebook: str, assignments: Sequence[str]) -> dict[str, Any]:
@@ -203,12 +189,12 @@ def implied_status(status: str, evidence: str, within: bool, rebuilt: float) -> 
     return status
 
 
-def _card(ledger: pd.DataFrame) -> pd.DataFrame:
-    from hoverlib.book import replication
-    from hoverlib.ledger import report
+def _card(ids: list[str], inputs: Any) -> pd.DataFrame:
+    """The page's rows ``ids`` rebuilt from ``inputs`` and judged, with the shown value and the implied status."""
+    from hoverlib.book.replication import page_of
 
-    card, _ = replication.check_all(ledger)
-    shown = report.format_card(card)
+    card, _ = page_of(ids[0]).card(ids, inputs)
+    shown = format_card(card)
     card = card.set_index("id")
     card["shown"] = shown["rebuilt"]
     card["implied"] = [
@@ -234,20 +220,17 @@ def compare(notebook: str, **values: Any) -> pd.DataFrame:
     KeyError
         for a parameter the notebook does not declare.
     """
-    from hoverlib.ledger import load_ledger
+    from hoverlib.book.replication import page_of
 
     notebook = notebook_path(notebook).stem
     values = P.check(notebook, **values)
-    ledger = load_ledger()
-    ids = ledger_ids(notebook, ledger)
+    ids = ledger_ids(notebook)
     columns = ["unit", "thesis", "default", "what-if", "default_value", "whatif_value", "status", "what-if status"]
     if not ids:
         return pd.DataFrame(columns=[*columns, "changes"], index=pd.Index([], name="id"))
-    rows = ledger.set_index("id").loc[ids].reset_index()
-    with P.override(**P.defaults(notebook)):  # the defaults, whatever a session has activated
-        base = _card(rows)
-        with P.override(**values):
-            new = _card(rows)
+    page = page_of(ids[0])
+    base = _card(ids, page.inputs.build())
+    new = _card(ids, page.inputs.build(**values))
     out = pd.DataFrame(
         {
             "unit": base["unit"],

@@ -3,21 +3,36 @@
 §4.1-4.4 print each dimension twice, "1.75m(5.74ft)". Each pair is a row: the
 metric value converted with the exact inch (2.54 cm), foot, pound
 (0.45359237 kg) and pound-force (4.4482216 N), against the printed imperial
-value, within the rounding of both (:mod:`hoverlib.thesis.rounding`).
-The cushion-area check (length x width against the measured area) is
-``ch4.cushion_area.L_times_W``, rebuilt in :mod:`hoverlib.chapters.ch5`.
+value, within the rounding of both (:mod:`hoverlib.thesis.rounding`); and
+the cushion's length times width against its measured area (§4.1.2).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import ClassVar
+
 import pandas as pd
 
-from hoverlib.ledger import register
+from hoverlib.ledger import Chapter
 from hoverlib.thesis import constants
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 from hoverlib.thesis.rounding import half_unit, propagate, tolerance
 
-__all__ = ["UNITS", "PAIRS", "conversion", "conversion_table", "full_scale"]
+__all__ = ["Inputs", "LEDGER", "compare", "UNITS", "PAIRS", "conversion", "conversion_table", "full_scale",
+           "cushion_rectangle"]  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 4 page's inputs (``data/parameters.csv``, notebook ``ch04_model_and_rigs``)."""
+
+    NOTEBOOK: ClassVar[str] = "ch04_model_and_rigs"
+    model_scale: float
+
+
+LEDGER = Chapter("ch4", Inputs)
+compare = LEDGER.compare
 
 #: Exact unit definitions: metres per foot, cm per inch, kg per lb, kN per lbf, m^2 per ft^2.
 UNITS = {"ft": 0.3048, "in": 2.54, "lb": 0.45359237, "lbf": 4.4482216152605e-3, "ft2": 0.3048**2}
@@ -77,12 +92,18 @@ def conversion_table() -> pd.DataFrame:
 
 
 for _rid in PAIRS:
-    register(_rid, lambda r=_rid: conversion(r)[0])
+    LEDGER.register(_rid, lambda inputs, r=_rid: conversion(r)[0])
 
 
-def full_scale() -> pd.DataFrame:
+@LEDGER.rebuilds("ch4.cushion_area.L_times_W")
+def cushion_rectangle(inputs: Inputs) -> float:
+    """Cushion length times width (m^2), against the measured area 1.039 m^2 (§4.1.2)."""
+    return constants.get("cushion_length_m") * constants.get("cushion_width_m")
+
+
+def full_scale(inputs: Inputs) -> pd.DataFrame:
     """The model's dimensions at full scale (Froude: length / scale, mass / scale^3, time / scale^1/2)."""
-    k = P.get("model_scale")
+    k = inputs.model_scale
     rows = {
         "hull length (m)": (constants.get("hull_length_m"), constants.get("hull_length_m") / k),
         "hull beam (m)": (constants.get("hull_beam_m"), constants.get("hull_beam_m") / k),
@@ -93,5 +114,5 @@ def full_scale() -> pd.DataFrame:
     return pd.DataFrame(rows, index=["model", "full scale"]).T
 
 
-register("ch4.scale.full_length", lambda: constants.get("hull_length_m") / P.get("model_scale"))
-register("ch4.scale.full_mass", lambda: constants.get("mass_total_kg") / P.get("model_scale") ** 3 / 1e3)
+LEDGER.register("ch4.scale.full_length", lambda inputs: constants.get("hull_length_m") / inputs.model_scale)
+LEDGER.register("ch4.scale.full_mass", lambda inputs: constants.get("mass_total_kg") / inputs.model_scale**3 / 1e3)

@@ -1,26 +1,42 @@
-"""Ledger rebuild functions of Chapter 5 (static measurements) and the cushion geometry of §4.1.2.
+"""The Chapter 5 page (static measurements): Table 5.1 against Eq 5.1, the effective area, the hover gap of Eq 5.3.
 
-The Chapter 5 notebook, the ledger test, the scorecard and a what-if run
-(:mod:`hoverlib.book.whatif`) all call these. Every input that a reader may change
-is read when a function runs, through :mod:`hoverlib.thesis.constants` (C_D, C_DO,
-the air density, the cushion length and width; the parameters of the
-``ch05_static_measurements`` notebook in ``data/parameters.csv``), and every
-result is cached with :func:`hoverlib.thesis.parameters.cache`, keyed on the active
-overrides, so ``with parameters.override(c_d=0.6):`` reaches every number
-below.
+The page, the ledger test, the scorecard and a what-if run
+(:mod:`hoverlib.book.whatif`) all call these functions. Every input a reader may
+change (C_D, C_DO, the air density, the cushion length and width: the
+parameters of ``ch05_static_measurements`` in ``data/parameters.csv``) is a field
+of :class:`Inputs`, which each function takes as its first argument; results are
+cached on it.
 """
 
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
 
 from hoverlib.craft import static
-from hoverlib.ledger import rebuilds, register
+from hoverlib.ledger import Chapter
 from hoverlib.thesis import constants, data
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
+
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 5 page's inputs (``data/parameters.csv``, notebook ``ch05_static_measurements``)."""
+
+    NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
+    c_d: float
+    rho: float
+    c_do: float
+    cushion_length_m: float
+    cushion_width_m: float
+
+
+LEDGER = Chapter("ch5", Inputs)
+compare = LEDGER.compare
 
 #: How the printed pressures of Table 5.1 are read for the rounding analysis.
 #: The table prints most pressures to 0.01 kPa and drops trailing zeros
@@ -28,16 +44,6 @@ from hoverlib.thesis import parameters as P
 #: for every pressure. The alternative reading ("printed") takes each cell's
 #: own printed decimals (so "0.2" stands for 0.15-0.25 kPa).
 PRESSURE_DECIMALS = 2
-
-
-NOTEBOOK = "ch05_static_measurements"
-
-
-def ledger_ids() -> list[str]:
-    """The ledger rows of the Chapter 5 notebook (:func:`hoverlib.book.whatif.ledger_ids`), in ledger order."""
-    from hoverlib.book.whatif import ledger_ids as rows_of
-
-    return rows_of(NOTEBOOK)
 
 
 def cell_id(h_n_cm: int, alpha_deg: int) -> str:
@@ -71,56 +77,56 @@ def _q_decimals(t: pd.DataFrame) -> np.ndarray:
     return np.maximum(t["Q_m3_s_decimals"].to_numpy(), 2)
 
 
-@P.cache
-def orifice_fit_all() -> static.OrificeFit:
+@functools.cache
+def orifice_fit_all(inputs: Inputs) -> static.OrificeFit:
     """Eq 5.1: least-squares A_o over all 60 cells of Table 5.1."""
     t = table()
-    return static.fit_orifice_area(t["P_L_kPa"], t["P_c_kPa"], t["Q_m3_s"])
+    return static.fit_orifice_area(t["P_L_kPa"], t["P_c_kPa"], t["Q_m3_s"], c_d=inputs.c_d, rho=inputs.rho)
 
 
-@P.cache
-def orifice_fit_robust() -> tuple[static.OrificeFit, tuple[bool, ...]]:
+@functools.cache
+def orifice_fit_robust(inputs: Inputs) -> tuple[static.OrificeFit, tuple[bool, ...]]:
     """Eq 5.1: A_o refitted on the cells that agree with Eq 5.1 within rounding."""
     t = table()
-    fit, use = static.robust_orifice_fit(t, PRESSURE_DECIMALS, _q_decimals(t))
+    fit, use = static.robust_orifice_fit(t, PRESSURE_DECIMALS, _q_decimals(t), c_d=inputs.c_d, rho=inputs.rho)
     return fit, tuple(bool(u) for u in use)
 
 
-@P.cache
-def flow_check(reading: str = "table") -> pd.DataFrame:
+@functools.cache
+def flow_check(inputs: Inputs, reading: str = "table") -> pd.DataFrame:
     """Per-cell comparison of printed Q with Eq 5.1 (robust A_o).
 
     ``reading="table"``: every pressure to 0.01 kPa; ``"printed"``: each cell's own decimals.
     """
     t = table()
-    fit, _ = orifice_fit_robust()
+    fit, _ = orifice_fit_robust(inputs)
     if reading == "table":
         dec: object = PRESSURE_DECIMALS
     elif reading == "printed":
         dec = np.minimum(t["P_L_kPa_decimals"].to_numpy(), t["P_c_kPa_decimals"].to_numpy())
     else:
         raise ValueError(f"reading must be 'table' or 'printed', got {reading!r}")
-    chk = static.flow_rate_check(t, fit.area_m2, dec, _q_decimals(t))
+    chk = static.flow_rate_check(t, fit.area_m2, dec, _q_decimals(t), c_d=inputs.c_d, rho=inputs.rho)
     chk.insert(0, "id", [cell_id(h, a) for h, a in zip(t["h_n_cm"], t["alpha_deg"], strict=True)])
     return chk
 
 
-@P.cache
-def _flow_check_table() -> pd.DataFrame:
-    return flow_check("table").set_index("id")
+@functools.cache
+def _flow_check_table(inputs: Inputs) -> pd.DataFrame:
+    return flow_check(inputs, "table").set_index("id")
 
 
 def _q_rebuilder(rid: str):
-    return lambda: float(_flow_check_table().loc[rid, "Q_rebuilt"])
+    return lambda inputs: float(_flow_check_table(inputs).loc[rid, "Q_rebuilt"])
 
 
 for _h, _a in zip(table()["h_n_cm"], table()["alpha_deg"], strict=True):
-    register(cell_id(_h, _a), _q_rebuilder(cell_id(_h, _a)))
+    LEDGER.register(cell_id(_h, _a), _q_rebuilder(cell_id(_h, _a)))
 
 
-def disagreements() -> pd.DataFrame:
+def disagreements(inputs: Inputs) -> pd.DataFrame:
     """The cells whose printed Q disagrees with Eq 5.1 under either reading of the pressures."""
-    chk, chk_printed = flow_check("table"), flow_check("printed")
+    chk, chk_printed = flow_check(inputs, "table"), flow_check(inputs, "printed")
     bad = ~chk["agrees"] | ~chk_printed["agrees"]
     out = chk.loc[bad, ["id", "Q_printed", "Q_rebuilt", "Q_low", "Q_high"]].copy()
     out["disagrees (0.01 kPa reading)"] = ~chk.loc[bad, "agrees"]
@@ -133,7 +139,7 @@ def disagreements() -> pd.DataFrame:
 WEAK_SPAN = 0.5
 
 
-def flow_rate_resolution() -> pd.DataFrame:
+def flow_rate_resolution(inputs: Inputs) -> pd.DataFrame:
     """How much each flow-rate row can test: the width of its Eq 5.1 interval against its value.
 
     One row per cell of Table 5.1 (index: ledger id) with the printed pressure
@@ -142,7 +148,7 @@ def flow_rate_resolution() -> pd.DataFrame:
     ``weak``: ``span > WEAK_SPAN``.
     """
     t = table()
-    chk = _flow_check_table()
+    chk = _flow_check_table(inputs)
     out = pd.DataFrame(
         {
             "dP_kPa": np.round(t["P_L_kPa"].to_numpy() - t["P_c_kPa"].to_numpy(), 3),
@@ -160,38 +166,38 @@ def flow_rate_resolution() -> pd.DataFrame:
     return out
 
 
-@P.cache
-def leave_one_out_areas() -> np.ndarray:
+@functools.cache
+def leave_one_out_areas(inputs: Inputs) -> np.ndarray:
     """A_o refitted without each of the cells the robust fit uses, one value per such cell (m^2).
 
     Shows how much a row's own printed Q pulls the A_o it is judged against:
     Eq 5.1's least squares ``A_o = sum(Q v) / (C_D sum(v^2))`` with cell i removed.
     """
     t = table()
-    fit, use = orifice_fit_robust()
+    fit, use = orifice_fit_robust(inputs)
     use = np.asarray(use)
-    x = P.get("c_d") * static.orifice_velocity(t["P_L_kPa"].to_numpy() - t["P_c_kPa"].to_numpy())
+    x = inputs.c_d * static.orifice_velocity(t["P_L_kPa"].to_numpy() - t["P_c_kPa"].to_numpy(), inputs.rho)
     q = t["Q_m3_s"].to_numpy()
     sxy, sxx = float(np.sum((q * x)[use])), float(np.sum((x * x)[use]))
     return ((sxy - q * x) / (sxx - x * x))[use]
 
 
-def within_q_rounding_alone() -> int:
+def within_q_rounding_alone(inputs: Inputs) -> int:
     """How many printed Q lie within half a unit of their last digit of Eq 5.1 at the printed pressures as exact."""
-    chk = _flow_check_table()
+    chk = _flow_check_table(inputs)
     return int(np.sum(np.abs(chk["Q_printed"] - chk["Q_rebuilt"]) <= chk["Q_half_unit"] + 1e-12))
 
 
-@rebuilds("ch5.eq5_1.A_o_all")
-def area_all() -> float:
+@LEDGER.rebuilds("ch5.eq5_1.A_o_all")
+def area_all(inputs: Inputs) -> float:
     """A_o (m^2), least squares over all 60 cells."""
-    return orifice_fit_all().area_m2
+    return orifice_fit_all(inputs).area_m2
 
 
-@rebuilds("ch5.eq5_1.A_o")
-def area_robust() -> float:
+@LEDGER.rebuilds("ch5.eq5_1.A_o")
+def area_robust(inputs: Inputs) -> float:
     """A_o (m^2), least squares over the cells consistent with Eq 5.1."""
-    return orifice_fit_robust()[0].area_m2
+    return orifice_fit_robust(inputs)[0].area_m2
 
 
 #: Split between "lower" and the rest of the cushion pressures of Fig 5.3b. The thesis
@@ -204,12 +210,12 @@ LOW_PRESSURE_KPA = 1.0
 LOW_HEIGHT_CM = -2
 
 
-@P.cache
+@functools.cache  # printed data: depends on no parameter
 def effective_area_fits() -> dict[str, static.EffectiveAreaFit]:
     """A_e as the lift/pressure slope, per blade angle and pooled (§5.1.4)."""
     t = table()
     fits = {f"a{a}": static.effective_area(g["P_c_kPa"], g["L_kN"]) for a, g in t.groupby("alpha_deg")}
-    fits["pooled"] = static.effective_area(t["P_c_kPa"], t["L_kN"])
+    fits["pooled"] = static.pooled_effective_area(t)
     low = t["P_c_kPa"] < LOW_PRESSURE_KPA
     fits["pooled_high"] = static.effective_area(t.loc[~low, "P_c_kPa"], t.loc[~low, "L_kN"])
     fits["pooled_low"] = static.effective_area(t.loc[low, "P_c_kPa"], t.loc[low, "L_kN"])
@@ -242,15 +248,15 @@ def effective_area_table() -> pd.DataFrame:
 
 
 def _ae(key: str):
-    return lambda: effective_area_fits()[key].area_m2
+    return lambda inputs: effective_area_fits()[key].area_m2
 
 
 for _k in ("a0", "a5", "a10", "a15", "a20", "pooled_high", "pooled_low"):
-    register(f"ch5.A_e.{_k}", _ae(_k))
+    LEDGER.register(f"ch5.A_e.{_k}", _ae(_k))
 
 
-@rebuilds("ch5.A_e.pooled")
-def area_effective_pooled() -> float:
+@LEDGER.rebuilds("ch5.A_e.pooled")
+def area_effective_pooled(inputs: Inputs) -> float:
     """A_e (m^2) from all 60 cells; the ledger shows it against the measured 1.039 m^2 (status *ambiguous*)."""
     return effective_area_fits()["pooled"].area_m2
 
@@ -280,29 +286,23 @@ def effective_area_readings() -> dict[str, float]:
     }
 
 
-@rebuilds("ch4.cushion_area.L_times_W")
-def cushion_rectangle() -> float:
-    """Cushion length times width (m^2), against the measured area 1.039 m^2 (§4.1.2)."""
-    return constants.get("cushion_length_m") * constants.get("cushion_width_m")
-
-
-@rebuilds("ch5.eq5_3.L_p")
-def perimeter() -> float:
+@LEDGER.rebuilds("ch5.eq5_3.L_p")
+def perimeter(inputs: Inputs) -> float:
     """Cushion perimeter L_p (m) of Eq 5.3, ``2 (L + B_c)`` of the cushion length and width (§4.1.2)."""
-    return static.cushion_perimeter(constants.get("cushion_length_m"), constants.get("cushion_width_m"))
+    return static.cushion_perimeter(inputs.cushion_length_m, inputs.cushion_width_m)
 
 
-@P.cache
-def hover_gaps() -> pd.DataFrame:
+@functools.cache
+def hover_gaps(inputs: Inputs) -> pd.DataFrame:
     """Eq 5.3 hover gap (cm) of every cell of Table 5.1."""
     t = table()
-    h = static.hover_gap(t["Q_m3_s"], t["P_c_kPa"], perimeter())
+    h = static.hover_gap(t["Q_m3_s"], t["P_c_kPa"], perimeter(inputs), c_do=inputs.c_do, rho=inputs.rho)
     out = t[["h_n_cm", "alpha_deg", "P_c_kPa", "Q_m3_s", "L_kN"]].copy()
     out["h_cm"] = 100 * h
     return out
 
 
-@rebuilds("ch5.eq5_3.h_max")
-def hover_gap_max() -> float:
+@LEDGER.rebuilds("ch5.eq5_3.h_max")
+def hover_gap_max(inputs: Inputs) -> float:
     """Largest Eq 5.3 hover gap over Table 5.1 (cm)."""
-    return float(hover_gaps()["h_cm"].max())
+    return float(hover_gaps(inputs)["h_cm"].max())

@@ -10,14 +10,12 @@ with the pressures in Pa and rho in kg/m^3 (Eq 5.3 and Appendix C print the
 ``/rho``). Because A_o is fitted to Table 5.1, the rebuilt flow rates do not
 depend on the value of rho chosen; the fitted A_o scales as ``sqrt(rho)``.
 
-Defaults are read at call time
-------------------------------
-An argument ``c_d``, ``c_do`` or ``rho`` left as ``None`` takes the current
-value of its constant, ``hoverlib.thesis.constants.get("C_D")``, ``get("C_DO")``,
-``get("rho_air_kg_m3")``, when the function is *called*, not when this module
-is imported. So ``with hoverlib.thesis.parameters.override(c_d=0.6):`` reaches every
-function here, and the Chapter 5 rebuilds (:mod:`hoverlib.chapters.ch5`)
-behind the ledger.
+Coefficients and density
+------------------------
+An argument ``c_d``, ``c_do`` or ``rho`` left as ``None`` takes the thesis's
+value from ``data/constants.csv`` (``C_D`` 0.5, §5.1.2; ``C_DO`` 0.61, §5.1.5;
+``rho_air_kg_m3`` 1.225, ISA: the thesis states none). A page whose reader may
+change them passes its inputs' values (:mod:`hoverlib.chapters.ch5`).
 """
 
 from __future__ import annotations
@@ -28,7 +26,7 @@ import numpy as np
 import pandas as pd
 from scipy import interpolate, optimize, stats
 
-from hoverlib.thesis import constants
+from hoverlib.thesis import constants, data
 
 __all__ = [
     "orifice_velocity",
@@ -40,6 +38,7 @@ __all__ = [
     "robust_orifice_fit",
     "EffectiveAreaFit",
     "effective_area",
+    "pooled_effective_area",
     "cushion_perimeter",
     "hover_gap",
     "PcMap",
@@ -88,7 +87,7 @@ def _arr(name: str, x: object) -> np.ndarray:
 def orifice_velocity(dp_kpa: object, rho: float | None = None) -> np.ndarray:
     """Bernoulli jet velocity ``sqrt(2 dP / rho)`` in m/s for a pressure drop in kPa.
 
-    ``rho`` in kg/m^3; ``None`` reads ``constants.get("rho_air_kg_m3")`` now.
+    ``rho`` in kg/m^3; ``None`` is the ISA value of ``data/constants.csv``.
 
     Raises
     ------
@@ -114,7 +113,7 @@ def flow_rate(
     """Flow rate through the loop-to-cushion feed orifices, Eq 5.1 (with the density restored).
 
     ``Q = C_D A_o sqrt(2 (P_L - P_c) / rho)``, pressures in kPa, Q in m^3/s.
-    ``c_d`` and ``rho`` default to ``constants.get("C_D")`` and ``get("rho_air_kg_m3")`` at call time.
+    ``c_d`` and ``rho`` default to the thesis's C_D and the ISA density (``data/constants.csv``).
 
     Raises
     ------
@@ -157,7 +156,7 @@ def fit_orifice_area(
 
     Eq 5.1 is linear in A_o: ``Q_i = (C_D v_i) A_o`` with ``v_i = sqrt(2 dP_i / rho)``,
     so the estimate is ``A_o = sum(Q_i v_i) / (C_D sum(v_i^2))`` (``numpy.linalg.lstsq``).
-    ``c_d`` and ``rho`` default to their constants at call time (the fit scales as ``sqrt(rho) / C_D``).
+    ``c_d`` and ``rho`` default to the thesis's values (the fit scales as ``sqrt(rho) / C_D``).
     """
     c_d = _coefficient("C_D", c_d, "C_D")
     pl, pc, q = _arr("P_L", p_loop_kpa), _arr("P_c", p_cushion_kpa), _arr("Q", q_m3_s)
@@ -341,6 +340,18 @@ def effective_area(p_cushion_kpa: object, lift_kn: object) -> EffectiveAreaFit:
     return EffectiveAreaFit(float(r.slope), float(r.stderr), float(r.intercept), int(pc.size), float(r.rvalue))
 
 
+def pooled_effective_area(table: pd.DataFrame | None = None) -> EffectiveAreaFit:
+    """The effective area of §5.1.4 pooled over every cell of Table 5.1 (or of ``table``): :func:`effective_area`.
+
+    The slope of lift against cushion pressure over the 60 cells, 1.16 m^2; the
+    measured cushion area is 1.039 m^2 (§4.1.2), which Chapter 6 and Appendix F
+    call A_e (the Errata discuss the two readings).
+    """
+    t = data.load_table_5_1() if table is None else table
+    _columns(t, {"P_c_kPa", "L_kN"})
+    return effective_area(t["P_c_kPa"], t["L_kN"])
+
+
 def cushion_perimeter(length_m: float, width_m: float) -> float:
     """Perimeter L_p of a rectangular cushion footprint, ``2 (L + W)`` in m.
 
@@ -366,7 +377,7 @@ def hover_gap(
     In the static test the craft is locked, so ``Q_o = Q_i = Q`` (§5.1.5). As printed,
     the square root of Eq 5.3 also covers ``C_DO L_p``; that is not a length (see the
     Errata), and the dimensionally right form above is used. ``c_do`` and ``rho``
-    default to ``constants.get("C_DO")`` and ``get("rho_air_kg_m3")`` at call time.
+    default to the thesis's C_DO and the ISA density (``data/constants.csv``).
 
     Raises
     ------

@@ -27,7 +27,6 @@ from __future__ import annotations
 import html
 import math
 import re
-from collections.abc import Iterable
 
 import pandas as pd
 
@@ -43,7 +42,6 @@ __all__ = [
     "unit_tex",
     "CardTable",
     "format_card",
-    "compare",
 ]
 
 
@@ -159,22 +157,13 @@ def fmt_count(n: float) -> str:
     return f"{float(f'{float(n):.2g}'):.0f}"
 
 
-def compare(ids: Iterable[str], *, extra_digits: int = 1) -> pd.DataFrame:
-    """Thesis-vs-rebuilt table for ledger rows ``ids``, formatted for a page.
+def format_card(card: pd.DataFrame, *, extra_digits: int = 1) -> pd.DataFrame:
+    """A scorecard (rows of :func:`hoverlib.ledger.record`) formatted for a page: the thesis-vs-rebuilt table.
 
     Columns: source, quantity, unit, thesis (as printed), rebuilt (to the
     thesis's significant figures plus ``extra_digits``), error (relative in %
-    or absolute, as the row's tolerance), tolerance, status.
-    """
-    from hoverlib.book.replication import scorecard
-
-    return format_card(scorecard(ids), extra_digits=extra_digits)
-
-
-def format_card(card: pd.DataFrame, *, extra_digits: int = 1) -> pd.DataFrame:
-    """A scorecard (from :func:`hoverlib.book.replication.check_all` or ``scorecard``) formatted for a page.
-
-    The columns of :func:`compare`; rows in the card's order, indexed by id.
+    or absolute, as the row's tolerance), tolerance, evidence, status; rows in
+    the card's order, indexed by id.
     """
     rows = []
     for cr in card.to_dict("records"):

@@ -30,7 +30,6 @@ from hoverlib.thesis.data import load_constants
 
 __all__ = [
     "get",
-    "default",
     "unit",
     "source",
     "names",
@@ -66,17 +65,12 @@ def _row(name: str):
         raise KeyError(f"no constant named {name!r} in data/constants.csv{hint}") from None
 
 
-def default(name: str) -> float:
-    """The value of a named constant as ``data/constants.csv`` states it (no override applies)."""
-    return float(_row(name).value)
-
-
 def get(name: str) -> float:
-    """Value of a named constant, in the unit of its ``unit`` column.
+    """Value of a named constant, in the unit of its ``unit`` column, as ``data/constants.csv`` states it.
 
-    Inside :func:`hoverlib.thesis.parameters.override` (or after
-    :func:`hoverlib.thesis.parameters.use`), a constant that a parameter is linked to
-    returns the parameter's current value; otherwise the value of the CSV.
+    A page whose reader may change a constant (a parameter linked to it in
+    ``data/parameters.csv``) reads the page's inputs instead
+    (:class:`hoverlib.thesis.parameters.Inputs`); this value never changes.
 
     Parameters
     ----------
@@ -92,11 +86,7 @@ def get(name: str) -> float:
     KeyError
         If there is no such constant; the message lists close matches.
     """
-    value = default(name)
-    from hoverlib.thesis import parameters
-
-    linked = parameters.linked_to(name)
-    return float(parameters.get(linked)) if linked else value
+    return float(_row(name).value)
 
 
 def unit(name: str) -> str:
@@ -119,31 +109,31 @@ def table() -> pd.DataFrame:
     return _TABLE.copy()
 
 
-CUSHION_AREA_M2: float = default("cushion_area_m2")
+CUSHION_AREA_M2: float = get("cushion_area_m2")
 """Measured cushion area, 1.039 m^2 (§4.1.2). §6.1.3 and App F call it A_e; Table 5.1's slope differs (Errata)."""
-CUSHION_LENGTH_M: float = default("cushion_length_m")
+CUSHION_LENGTH_M: float = get("cushion_length_m")
 """Cushion length, 1.435 m (§4.1.2)."""
-CUSHION_WIDTH_M: float = default("cushion_width_m")
+CUSHION_WIDTH_M: float = get("cushion_width_m")
 """Cushion width, 0.722 m (§4.1.2)."""
-C_D: float = default("C_D")
+C_D: float = get("C_D")
 """Discharge coefficient of the feed orifices, 0.5 (§5.1.2, Eq 5.1)."""
-C_DO: float = default("C_DO")
+C_DO: float = get("C_DO")
 """Equivalent discharge coefficient of the leakage orifice, 0.61 (§5.1.5, Eq 5.3)."""
-FAN_SPEED_RPM: float = default("fan_speed_rpm")
+FAN_SPEED_RPM: float = get("fan_speed_rpm")
 """Fan speed of all tests, 5200 rpm (§4.3.2, §5.1.1)."""
-RHO_AIR_KG_M3: float = default("rho_air_kg_m3")
+RHO_AIR_KG_M3: float = get("rho_air_kg_m3")
 """Air density 1.225 kg/m^3 -- ISA, not stated in the thesis."""
-H_N_ZERO_CM: float = default("h_n_zero_cm")
+H_N_ZERO_CM: float = get("h_n_zero_cm")
 """h_n = 0 lies 8.89 cm from the bottom of the hull to the surface (§5.1.3)."""
-MASS_TOTAL_KG: float = default("mass_total_kg")
+MASS_TOTAL_KG: float = get("mass_total_kg")
 """Total craft mass, 69.4 kg (§4.1.1)."""
-MASS_HULL_KG: float = default("mass_hull_kg")
+MASS_HULL_KG: float = get("mass_hull_kg")
 """Bare hull mass, 28.8 kg (§4.1.1)."""
-GAMMA: float = default("gamma")
+GAMMA: float = get("gamma")
 """Ratio of specific heats, 1.4 (Appendix B)."""
-P_ATM_KPA: float = default("p_atm_kPa")
+P_ATM_KPA: float = get("p_atm_kPa")
 """Atmospheric pressure 101.325 kPa -- ISA, not stated in the thesis."""
-G_M_S2: float = default("g_m_s2")
+G_M_S2: float = get("g_m_s2")
 """Gravity 9.80665 m/s^2 -- standard value, not stated in the thesis."""
 
 

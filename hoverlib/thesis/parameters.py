@@ -1,32 +1,36 @@
-"""The named inputs a reader may change, declared once, and the one override mechanism.
+"""The named inputs a reader may change: declared once, and bound to a page as one small inputs object.
 
 Every chapter notebook has one cell tagged ``parameters`` (papermill's
-convention) holding its named inputs, with units and the thesis's value in a
-comment. What each of those names means -- its unit, default, thesis value,
-physical range and type -- is declared once, in ``data/parameters.csv``. A
-parameter that is a thesis constant names its row of ``data/constants.csv``
-in the ``constant`` column, and takes its default and unit from there, so the
-value is never typed twice.
+convention) holding its named inputs, with units in a comment. What each of
+those names means -- its unit, default, thesis value, physical range and type
+-- is declared once, in ``data/parameters.csv``. A parameter that is a thesis
+constant names its row of ``data/constants.csv`` in the ``constant`` column, and
+takes its default and unit from there, so the value is never typed twice.
 
-The rebuild functions behind the ledger read their inputs through
-:func:`get`, never from a literal, so that a what-if run reaches the numbers
-and not only the notebook:
+A page's functions take their inputs as an argument: one frozen dataclass per
+page, a subclass of :class:`Inputs` whose fields are the page's parameters
+(``hoverlib.chapters.ch5.Inputs``), built when called from the registry's
+defaults and any reader's values, validated against the declared ranges:
 
->>> from hoverlib import parameters as P
->>> P.get("c_d")
+>>> from dataclasses import dataclass
+>>> from typing import ClassVar
+>>> @dataclass(frozen=True)
+... class Ch5(Inputs):
+...     NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
+...     c_d: float
+...     rho: float
+...     c_do: float
+...     cushion_length_m: float
+...     cushion_width_m: float
+>>> Ch5.build().c_d
 0.5
->>> with P.override(c_d=0.6):
-...     P.get("c_d")
-0.6
+>>> Ch5.build(c_d=0.6).changed()
+{'c_d': 0.6}
 
-Inside :func:`override`, :func:`hoverlib.thesis.constants.get` of a linked constant
-returns the overridden value too. A notebook activates its ``parameters``
-cell for the rest of the kernel session with :func:`use`; at the defaults this
-changes nothing.
-
-Results that depend on parameters must not be cached across different values:
-decorate them with :func:`cache` (a ``functools.cache`` whose key includes the
-active overrides) rather than ``functools.cache``.
+Nothing is global: a what-if run builds the page's inputs with the reader's
+values and passes them to the same functions. Results cached on the inputs
+(``functools.cache`` on a function of a frozen :class:`Inputs`) are keyed on
+them by construction.
 
 The registry (``data/parameters.csv``)
 --------------------------------------
@@ -61,14 +65,13 @@ documentation table by :func:`table`, and a what-if run
 
 from __future__ import annotations
 
-import contextlib
+import dataclasses
 import difflib
 import functools
 import math
-from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, ClassVar, Self
 
 import pandas as pd
 
@@ -77,18 +80,12 @@ from hoverlib.tables import data_file
 __all__ = [
     "PARAMETERS_FILE",
     "Parameter",
+    "Inputs",
     "table",
     "names",
     "spec",
-    "linked_to",
     "defaults",
-    "get",
     "check",
-    "override",
-    "use",
-    "reset",
-    "active",
-    "cache",
     "notebooks",
     "parse",
     "comment",
@@ -115,8 +112,6 @@ _COLUMNS = [
     "description",
 ]
 _TYPES = ("float", "int", "str", "bool")
-
-F = TypeVar("F", bound=Callable[..., Any])
 
 
 @dataclass(frozen=True)
@@ -241,7 +236,7 @@ def _load(path: Path | None = None) -> dict[str, Parameter]:
                     f"{where}: a parameter linked to constant {r['constant']!r} takes its default and unit "
                     "from data/constants.csv; leave 'default' and 'unit' empty"
                 )
-            default: Any = constants.default(r["constant"])
+            default: Any = constants.get(r["constant"])
             unit = constants.unit(r["constant"])
             if r["type"] == "int":
                 default = int(default)
@@ -281,27 +276,18 @@ def _load(path: Path | None = None) -> dict[str, Parameter]:
     return out
 
 
-def linked_to(constant: str) -> str | None:
-    """The parameter linked to ``constant`` of ``data/constants.csv``, if one is declared and overridden."""
-    if not _OVERRIDES:
-        return None  # fast path: no override is active, the CSV value holds
-    for p in _load().values():
-        if p.constant == constant:
-            return p.name
-    return None
+def table(notebook: str | None = None, values: dict[str, Any] | None = None) -> pd.DataFrame:
+    """Every parameter (of ``notebook`` only, if given): notebooks, value, default, unit, thesis value, range.
 
-
-def table(notebook: str | None = None) -> pd.DataFrame:
-    """Every parameter (of ``notebook`` only, if given): notebooks, value now, default, unit, thesis value, range.
-
-    Also ``source`` and ``description``; indexed by name. ``value`` is :func:`get` now
-    (the default unless an override or :func:`use` is active).
+    Also ``source`` and ``description``; indexed by name. ``value`` is the one in
+    ``values`` (``{name: value}``, e.g. :meth:`Inputs.values`), else the default.
     """
+    values = values or {}
     rows = [
         {
             "name": p.name,
             "notebooks": "; ".join(p.notebooks),
-            "value": get(p.name),
+            "value": values.get(p.name, p.default),
             "default": p.default,
             "unit": p.unit,
             "thesis value": p.thesis_value or "—",
@@ -345,9 +331,6 @@ def defaults(notebook: str) -> dict[str, Any]:
     return out
 
 
-_OVERRIDES: list[dict[str, Any]] = []
-
-
 def check(notebook: str | None = None, **values: Any) -> dict[str, Any]:
     """Validate ``values`` (of ``notebook``'s parameters, if given); return them converted.
 
@@ -367,97 +350,58 @@ def check(notebook: str | None = None, **values: Any) -> dict[str, Any]:
     return out
 
 
-def active() -> dict[str, Any]:
-    """The overrides in force now (innermost wins), ``{name: value}``."""
-    merged: dict[str, Any] = {}
-    for layer in _OVERRIDES:
-        merged.update(layer)
-    return merged
+@dataclass(frozen=True)
+class Inputs:
+    """The named inputs of one page, as values: a frozen dataclass, one field per parameter.
 
-
-def get(name: str) -> Any:
-    """The current value of parameter ``name``: its override if one is active, else its default."""
-    p = spec(name)
-    for layer in reversed(_OVERRIDES):
-        if name in layer:
-            return layer[name]
-    return p.default
-
-
-@contextlib.contextmanager
-def override(**values: Any) -> Iterator[dict[str, Any]]:
-    """Context in which :func:`get` (and linked constants) return ``values``; validated first."""
-    layer = check(None, **values)
-    _OVERRIDES.append(layer)
-    try:
-        yield layer
-    finally:
-        _OVERRIDES.remove(layer)
-
-
-_SESSION: dict[str, Any] = {}
-
-
-def use(notebook: str, **values: Any) -> dict[str, Any]:
-    """Activate a notebook's ``parameters`` cell for the rest of the session.
-
-    Called once, in the cell after the ``parameters`` cell, with every name
-    that cell sets. It validates them, and from then on :func:`get` returns
-    them, so the chapter's rebuild functions see the reader's values. A second
-    call replaces the first.
-
-    Returns
-    -------
-    dict
-        ``{name: value}`` of the parameters that differ from their defaults
-        (empty when the notebook runs as stored).
-    """
-    declared = set(names(notebook))
-    if not declared:
-        raise KeyError(f"no parameters declared for notebook {notebook!r} in data/parameters.csv")
-    checked = check(notebook, **values)
-    missing = sorted(declared - set(checked))
-    if missing:
-        raise ValueError(f"notebook {notebook!r}: its parameters cell does not set {missing}")
-    if _SESSION in _OVERRIDES:
-        _OVERRIDES.remove(_SESSION)
-    _SESSION.clear()
-    _SESSION.update(checked)
-    _OVERRIDES.insert(0, _SESSION)
-    return {k: v for k, v in checked.items() if v != _load()[k].default}
-
-
-def reset() -> None:
-    """Undo :func:`use`: every parameter returns to its default (outside any :func:`override`)."""
-    if _SESSION in _OVERRIDES:
-        _OVERRIDES.remove(_SESSION)
-    _SESSION.clear()
-
-
-def _state() -> tuple[tuple[str, Any], ...]:
-    # overrides equal to the default are left out: a notebook that activates its
-    # parameters cell at the thesis values shares the cache of a plain import
-    params = _load()
-    return tuple(sorted((k, v) for k, v in active().items() if v != params[k].default))
-
-
-def cache(func: F) -> F:
-    """``functools.cache`` whose key also holds the active parameter overrides.
-
-    A rebuild function cached this way recomputes under :func:`override` and
-    returns the cached default result outside it.
+    A page declares a subclass with ``NOTEBOOK`` (its notebook stem) and one
+    field per parameter that ``data/parameters.csv`` declares for it, in any
+    order; :meth:`build` makes one from the registry's defaults and any
+    reader's values, validated. Being frozen and comparable, an instance is a
+    cache key: ``functools.cache`` on a function of it recomputes for other
+    values and shares the result for equal ones.
     """
 
-    @functools.cache
-    def keyed(state: tuple, *args: Any, **kwargs: Any) -> Any:
-        return func(*args, **kwargs)
+    NOTEBOOK: ClassVar[str] = ""
 
-    @functools.wraps(func)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        return keyed(_state(), *args, **kwargs)
+    @classmethod
+    def build(cls, **values: Any) -> Self:
+        """The page's inputs: every parameter at its default, but for ``values`` (validated).
 
-    wrapper.cache_clear = keyed.cache_clear  # type: ignore[attr-defined]
-    return wrapper  # type: ignore[return-value]
+        Raises
+        ------
+        KeyError
+            For a name the page does not declare (with the nearest names).
+        ValueError
+            For a value of the wrong type, not finite, or outside its physical range.
+        TypeError
+            When the class's fields are not exactly the page's declared parameters.
+        """
+        declared = names(cls.NOTEBOOK)
+        fields = [f.name for f in dataclasses.fields(cls)]
+        if sorted(fields) != sorted(declared):
+            raise TypeError(
+                f"{cls.__module__}.{cls.__qualname__} has the fields {sorted(fields)}, but data/parameters.csv "
+                f"declares {sorted(declared)} for notebook {cls.NOTEBOOK!r}"
+            )
+        return cls(**(defaults(cls.NOTEBOOK) | check(cls.NOTEBOOK, **values)))
+
+    def values(self) -> dict[str, Any]:
+        """``{name: value}`` of every parameter, in the registry's order."""
+        return {n: getattr(self, n) for n in names(self.NOTEBOOK)}
+
+    def replace(self, **values: Any) -> Self:
+        """These inputs with ``values`` changed (validated, as :meth:`build`)."""
+        return type(self).build(**(self.values() | values))
+
+    def changed(self) -> dict[str, Any]:
+        """``{name: value}`` of the parameters that differ from their defaults (empty at the thesis's values)."""
+        base = defaults(self.NOTEBOOK)
+        return {n: v for n, v in self.values().items() if v != base[n]}
+
+    def table(self) -> pd.DataFrame:
+        """The page's parameters with these values (:func:`table` of ``NOTEBOOK``)."""
+        return table(self.NOTEBOOK, self.values())
 
 
 def notebooks() -> list[str]:
