@@ -1032,7 +1032,7 @@ CASES: list[Case] = [
     Case("rebuild.ch5.cell_id.text", lambda p: ch5.cell_id("x", 5), r"h_n_cm must be a number, got 'x'"),
     Case(
         "rebuild.ch5.flow_check.reading",
-        lambda p: ch5.flow_check("exact"),
+        lambda p: ch5.flow_check(ch5.Inputs.build(), "exact"),
         r"reading must be 'table' or 'printed', got 'exact'",
     ),
     # ------------------------------------------------------------------ rebuild.ch6 (Chapter 6)
@@ -1538,7 +1538,7 @@ CASES: list[Case] = [
     Case("report.fmt_unc.negative_sd", lambda p: report.fmt_unc(1.0, -0.1), r"finite and positive"),
     Case("report.fmt_unc.nan_value", lambda p: report.fmt_unc(NAN, 0.1), r"value .* not finite"),
     Case("report.unit_tex.markup", lambda p: report.unit_tex("m<script>"), r"unit 'm<script>'"),
-    Case("report.compare.unknown", lambda p: report.compare(["ch99.nope"]), r"not in the ledger", KeyError),
+    Case("replication.compare.unknown", lambda p: replication.compare(["ch99.nope"]), r"not in the ledger", KeyError),
     # ------------------------------------------------------------------ plotting, scope, landing (the book's apparatus)
     Case(
         "plotting.thesis_figure.bad_number", lambda p: plotting.caption_text("7", "x", "surrogate"), r"not like '7.12'"

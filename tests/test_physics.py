@@ -264,12 +264,13 @@ def test_ch4_tolerances_follow_the_rounding_rule() -> None:
 
 
 def test_ch10_counts_match_the_ledger() -> None:
-    ev = ch10.evidence()
+    ev = ch10.evidence(ch10.Inputs.build())
     led = ledger.load_ledger()
     for c in ch10.CONCLUSIONS:
         assert ev.loc[c.key, "rows"] == int(led["id"].str.startswith(c.prefixes).sum())
-    with P.override(count_surrogate_rows=False):
-        assert ch10.evidence().loc["identification", "recovered (surrogate)"] == 0
+    assert ev.loc["identification", "recovered (surrogate)"] > 0
+    without = ch10.evidence(ch10.Inputs.build(count_surrogate_rows=False))
+    assert without.loc["identification", "recovered (surrogate)"] == 0
 
 
 def test_ch10_every_ledger_row_bears_on_a_conclusion() -> None:

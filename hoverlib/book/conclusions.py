@@ -22,16 +22,19 @@ No ledger row of its own.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
+from typing import ClassVar
 
 import pandas as pd
 
 from hoverlib import ledger
 from hoverlib.book import replication
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
+    "Inputs",
     "Conclusion",
     "CONCLUSIONS",
     "FLAGGING",
@@ -197,6 +200,14 @@ def conclusion(key: str) -> Conclusion:
     raise KeyError(f"no conclusion {key!r}; the conclusions are {[c.key for c in CONCLUSIONS]}")
 
 
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 10 page's inputs (``data/parameters.csv``, notebook ``ch10_conclusions``)."""
+
+    NOTEBOOK: ClassVar[str] = "ch10_conclusions"
+    count_surrogate_rows: bool
+
+
 _LEDGER_COLUMNS = ["id", "source", "evidence", "status", "errata"]
 
 
@@ -208,10 +219,12 @@ def _as_conclusion(c: Conclusion | str) -> Conclusion:
     return c
 
 
-def rows_for(c: Conclusion | str, rows: pd.DataFrame | None = None) -> pd.DataFrame:
-    """The ledger rows whose id starts with one of ``c.prefixes`` (surrogate rows only if the parameter counts them).
+def rows_for(c: Conclusion | str, rows: pd.DataFrame | None = None, *, inputs: Inputs | None = None) -> pd.DataFrame:
+    """The ledger rows whose id starts with one of ``c.prefixes`` (surrogate rows only if ``inputs`` count them).
 
-    ``c`` is a :class:`Conclusion` or its key. A row may bear on more than one conclusion.
+    ``c`` is a :class:`Conclusion` or its key; ``rows`` a ledger (default: the
+    ledger); ``inputs`` the page's (default: :meth:`Inputs.build`). A row may bear
+    on more than one conclusion.
 
     Raises
     ------
@@ -226,17 +239,18 @@ def rows_for(c: Conclusion | str, rows: pd.DataFrame | None = None) -> pd.DataFr
     if missing:
         raise ValueError(f"the ledger lacks column(s) {missing}")
     keep = led["id"].str.startswith(c.prefixes)
-    if not P.get("count_surrogate_rows"):
+    if not (Inputs.build() if inputs is None else inputs).count_surrogate_rows:
         keep &= led["evidence"] != "surrogate"
     return led.loc[keep, _LEDGER_COLUMNS]
 
 
-def evidence() -> pd.DataFrame:
+@functools.cache
+def evidence(inputs: Inputs) -> pd.DataFrame:
     """Per conclusion: the number of ledger rows in each status (columns in the vocabulary's order)."""
     led = ledger.load_ledger()
     rows = {}
     for c in CONCLUSIONS:
-        r = rows_for(c, led)
+        r = rows_for(c, led, inputs=inputs)
         counts = r["status"].value_counts()
         rows[c.key] = {s: int(counts.get(s, 0)) for s in ledger.STATUSES} | {"rows": len(r)}
     return pd.DataFrame(rows).T.rename_axis("conclusion")
@@ -293,9 +307,9 @@ def _counts_sentence(counts: pd.Series) -> str:
     return f"{int(counts['rows'])} ledger rows: " + ", ".join(parts) + "."
 
 
-def summary() -> MarkdownText:
+def summary(inputs: Inputs) -> MarkdownText:
     """Each conclusion as MyST markdown: the thesis's words, its pages, its row counts and the book's reading."""
-    ev = evidence()
+    ev = evidence(inputs)
     blocks = []
     for i, c in enumerate(CONCLUSIONS, 1):
         pages = ", ".join(f"{{doc}}`{p}`" for p in c.pages)
@@ -308,12 +322,12 @@ def summary() -> MarkdownText:
     return MarkdownText("\n\n".join(blocks))
 
 
-def flagged() -> pd.DataFrame:
+def flagged(inputs: Inputs) -> pd.DataFrame:
     """The rows that qualify or contradict a conclusion (:data:`FLAGGING` statuses), with their errata entries."""
     led = ledger.load_ledger()
     out = []
     for c in CONCLUSIONS:
-        r = rows_for(c, led)
+        r = rows_for(c, led, inputs=inputs)
         r = r[r["status"].isin(FLAGGING)]
         out.extend(
             {"conclusion": c.key, "id": i, "status": s, "errata": e}
@@ -322,9 +336,9 @@ def flagged() -> pd.DataFrame:
     return pd.DataFrame(out, columns=["conclusion", "id", "status", "errata"]).set_index(["conclusion", "id"])
 
 
-def flagged_summary(max_ids: int = 3) -> MarkdownText:
+def flagged_summary(inputs: Inputs, max_ids: int = 3) -> MarkdownText:
     """:func:`flagged` grouped by conclusion and errata entry, as a MyST table linking each entry."""
-    f = flagged().reset_index()
+    f = flagged(inputs).reset_index()
     lines = ["| conclusion | errata entry | status | rows |", "|---|---|---|---|"]
     for (key, errata), g in f.groupby(["conclusion", "errata"], sort=False):
         ids = list(g["id"])

@@ -138,17 +138,31 @@ def test_pc_map_errors() -> None:
         static.PcMap(_grid().iloc[:-1])
 
 
-def test_defaults_are_read_when_called_not_when_imported() -> None:
-    from hoverlib.thesis import parameters as P
+def test_coefficients_default_to_the_thesis_and_take_explicit_values() -> None:
+    from hoverlib.thesis import constants
 
     pl, pc, q = [0.5, 1.0, 1.5], [0.1, 0.3, 0.9], [0.2, 0.25, 0.18]
     base = static.fit_orifice_area(pl, pc, q).area_m2
+    thesis = {"c_d": constants.get("C_D"), "rho": constants.get("rho_air_kg_m3")}
+    assert base == static.fit_orifice_area(pl, pc, q, **thesis).area_m2
     gap = static.hover_gap(0.32, 0.05, 4.314)
-    with P.override(c_d=0.6, rho=1.2, c_do=0.7):
-        assert static.fit_orifice_area(pl, pc, q).area_m2 == pytest.approx(base * 0.5 / 0.6 * (1.2 / 1.225) ** 0.5)
-        assert static.hover_gap(0.32, 0.05, 4.314) == pytest.approx(gap * 0.61 / 0.7 * (1.2 / 1.225) ** 0.5)
-        assert static.orifice_velocity(1.0) == pytest.approx((2000 / 1.2) ** 0.5)
-    assert static.fit_orifice_area(pl, pc, q).area_m2 == base
+    assert static.fit_orifice_area(pl, pc, q, c_d=0.6, rho=1.2).area_m2 == pytest.approx(
+        base * 0.5 / 0.6 * (1.2 / 1.225) ** 0.5
+    )
+    expected = gap * 0.61 / 0.7 * (1.2 / 1.225) ** 0.5
+    assert static.hover_gap(0.32, 0.05, 4.314, c_do=0.7, rho=1.2) == pytest.approx(expected)
+    assert static.orifice_velocity(1.0, 1.2) == pytest.approx((2000 / 1.2) ** 0.5)
+
+
+def test_the_pooled_effective_area_is_the_slope_over_table_5_1() -> None:
+    from hoverlib.thesis import data
+
+    t = data.load_table_5_1()
+    fit = static.pooled_effective_area()
+    assert fit == static.effective_area(t["P_c_kPa"], t["L_kN"]) and fit.n == 60
+    assert fit.area_m2 == pytest.approx(1.16, abs=0.005)
+    with pytest.raises(ValueError, match="lacks column"):
+        static.pooled_effective_area(t.drop(columns="L_kN"))
 
 
 @pytest.mark.parametrize(

@@ -1,6 +1,10 @@
-"""The one parameter registry and override mechanism (hoverlib.thesis.parameters)."""
+"""The parameter registry and the page inputs built from it (hoverlib.thesis.parameters)."""
 
 from __future__ import annotations
+
+import functools
+from dataclasses import FrozenInstanceError, dataclass
+from typing import ClassVar
 
 import pytest
 
@@ -10,19 +14,32 @@ from hoverlib.thesis import parameters as P
 
 def test_defaults_come_from_the_linked_constants() -> None:
     d = P.defaults("ch05_static_measurements")
-    assert d["c_d"] == constants.default("C_D") == 0.5
+    assert d["c_d"] == constants.get("C_D") == 0.5
     assert P.spec("rho").unit == constants.unit("rho_air_kg_m3")
 
 
-def test_override_reaches_get_and_linked_constants_and_is_undone() -> None:
-    with P.override(c_d=0.6) as layer:
-        assert layer == {"c_d": 0.6}
-        assert P.get("c_d") == 0.6
-        assert constants.get("C_D") == 0.6
-        with P.override(c_d=0.7):
-            assert constants.get("C_D") == 0.7
-        assert P.get("c_d") == 0.6
-    assert P.get("c_d") == 0.5 and constants.get("C_D") == 0.5
+@dataclass(frozen=True)
+class Ch5(P.Inputs):
+    NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
+    c_d: float
+    rho: float
+    c_do: float
+    cushion_length_m: float
+    cushion_width_m: float
+
+
+def test_inputs_are_built_from_the_registry_and_validated() -> None:
+    base = Ch5.build()
+    assert base.values() == P.defaults("ch05_static_measurements")
+    assert base.changed() == {}
+    other = Ch5.build(c_d=0.6)
+    assert other.c_d == 0.6 and other.changed() == {"c_d": 0.6}
+    assert other.replace(c_d=0.5) == base, "equal values are equal inputs (one cache entry)"
+    assert hash(other.replace(c_d=0.5)) == hash(base)
+    assert other.table().loc["c_d", "value"] == 0.6 and base.table().loc["c_d", "value"] == 0.5
+    with pytest.raises(FrozenInstanceError):
+        base.c_d = 0.7  # type: ignore[misc]
+    assert constants.get("C_D") == 0.5, "a page's inputs never change a constant"
 
 
 @pytest.mark.parametrize(
@@ -33,40 +50,36 @@ def test_override_reaches_get_and_linked_constants_and_is_undone() -> None:
         ({"rho": float("nan")}, ValueError, "not finite"),
         ({"c_d": "0.6"}, ValueError, "expected a number"),
         ({"c_d": True}, ValueError, "expected a number"),
+        ({"lam": 1.0}, KeyError, "for notebook 'ch05_static_measurements'"),
     ],
 )
 def test_bad_values_are_refused_with_a_clear_error(values: dict, exc: type, match: str) -> None:
-    with pytest.raises(exc, match=match), P.override(**values):
-        pass
-    assert P.active() == {}
+    with pytest.raises(exc, match=match):
+        Ch5.build(**values)
 
 
-def test_use_activates_a_notebook_and_reports_changes() -> None:
-    d = P.defaults("ch05_static_measurements")
-    try:
-        assert P.use("ch05_static_measurements", **d) == {}
-        assert P.use("ch05_static_measurements", **{**d, "c_d": 0.6}) == {"c_d": 0.6}
-        assert P.get("c_d") == 0.6
-        with pytest.raises(ValueError, match="does not set"):
-            P.use("ch05_static_measurements", c_d=0.5)
-    finally:
-        P.reset()
-    assert P.get("c_d") == 0.5 and P.active() == {}
+def test_an_inputs_class_must_declare_exactly_the_page_parameters() -> None:
+    @dataclass(frozen=True)
+    class Short(P.Inputs):
+        NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
+        c_d: float
+
+    with pytest.raises(TypeError, match="declares"):
+        Short.build()
 
 
-def test_cache_is_keyed_on_the_overrides() -> None:
+def test_a_cached_function_of_the_inputs_recomputes_for_other_values_only() -> None:
     calls = []
 
-    @P.cache
-    def f(x: float) -> float:
-        calls.append(x)
-        return x * P.get("c_d")
+    @functools.cache
+    def f(inputs: Ch5) -> float:
+        calls.append(inputs.c_d)
+        return 2.0 * inputs.c_d
 
-    assert f(2.0) == 1.0 and f(2.0) == 1.0
-    with P.override(c_d=0.6):
-        assert f(2.0) == pytest.approx(1.2)
-    assert f(2.0) == 1.0
-    assert len(calls) == 2
+    assert f(Ch5.build()) == 1.0 and f(Ch5.build()) == 1.0
+    assert f(Ch5.build(c_d=0.6)) == pytest.approx(1.2)
+    assert f(Ch5.build(c_d=0.6).replace(c_d=0.5)) == 1.0
+    assert calls == [0.5, 0.6]
 
 
 def _param(**kw) -> P.Parameter:
@@ -178,33 +191,15 @@ def test_read_cell_refuses_anything_but_literal_assignments(source: str, match: 
         P.read_cell(source)
 
 
-def test_table_shows_the_value_in_force() -> None:
+def test_table_shows_the_values_given() -> None:
     nb = "ch05_static_measurements"
     assert list(P.table(nb).index) == P.names(nb)
-    with P.override(c_d=0.6):
-        assert P.table(nb).loc["c_d", "value"] == 0.6
+    assert P.table(nb, {"c_d": 0.6}).loc["c_d", "value"] == 0.6
     assert P.table(nb).loc["c_d", "value"] == 0.5
     header = [h.strip() for h in P.markdown(nb).splitlines()[0].strip("|").split("|")]
     assert header[0] == "name" and "value" not in header and "thesis value" in header
     with pytest.raises(KeyError, match="no parameters declared"):
         P.table("ch99_nothing")
-
-
-def test_activating_the_defaults_shares_the_plain_cache() -> None:
-    calls = []
-
-    @P.cache
-    def f() -> float:
-        calls.append(1)
-        return P.get("c_d")
-
-    f()
-    try:
-        P.use("ch05_static_measurements", **P.defaults("ch05_static_measurements"))
-        f()
-    finally:
-        P.reset()
-    assert len(calls) == 1
 
 
 def test_every_registry_notebook_is_a_page_of_the_book() -> None:

@@ -1,4 +1,4 @@
-"""Chapter 5's ledger decisions: one rounding rule for the flow rates, the A_e readings, parameter reach."""
+"""The Chapter 5 page: one rounding rule for the flow rates, the A_e readings, the reach of its inputs."""
 
 from __future__ import annotations
 
@@ -10,17 +10,16 @@ import numpy as np
 import pytest
 
 from hoverlib import ledger
-from hoverlib.book import replication
 from hoverlib.chapters import ch5
-from hoverlib.thesis import parameters as P
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 LEDGER = ledger.load_ledger().set_index("id")
+I = ch5.Inputs.build()  # noqa: E741 (the page's inputs at their defaults)
 
 
 def test_the_ledger_tolerance_is_the_rounding_interval() -> None:
     """|printed - rebuilt| <= abs_tol (the ledger) says the same as flow_rate_check's interval, cell by cell."""
-    chk = ch5.flow_check("table").set_index("id")
+    chk = ch5.flow_check(I, "table").set_index("id")
     for rid, r in chk.iterrows():
         within = abs(r["Q_printed"] - r["Q_rebuilt"]) <= float(LEDGER.loc[rid, "abs_tol"])
         assert within == bool(r["agrees"]), f"{rid}: ledger says within={within}, the interval says {r['agrees']}"
@@ -31,7 +30,7 @@ def test_the_ledger_tolerance_is_the_rounding_interval() -> None:
 
 def test_data_readme_item_2_quotes_the_rule() -> None:
     """data/README.md item 2 (h_n=-3, alpha=15) prints the interval of the one rule."""
-    r = ch5.flow_check("table").set_index("id").loc[ch5.cell_id(-3, 15)]
+    r = ch5.flow_check(I, "table").set_index("id").loc[ch5.cell_id(-3, 15)]
     text = (ROOT / "data" / "README.md").read_text(encoding="utf-8")
     item = text[text.index("2. **h_n = −3, α = 15") : text.index("3. h_n = 0, α = 20")]
     assert f"{r['Q_low']:.3f}–{r['Q_high']:.3f}" in item
@@ -40,15 +39,15 @@ def test_data_readme_item_2_quotes_the_rule() -> None:
 
 
 def test_weak_rows_are_noted_in_the_ledger() -> None:
-    res = ch5.flow_rate_resolution()
+    res = ch5.flow_rate_resolution(I)
     noted = {rid for rid in res.index if LEDGER.loc[rid, "note"].startswith("weak test")}
     assert noted == set(res.index[res.weak])
     assert set(res.index[res.weak]) == {ch5.cell_id(0, 20), ch5.cell_id(-3, 0), ch5.cell_id(-2, 0)}
 
 
 def test_a_row_barely_pulls_the_area_it_is_judged_against() -> None:
-    fit, _ = ch5.orifice_fit_robust()
-    loo = ch5.leave_one_out_areas()
+    fit, _ = ch5.orifice_fit_robust(I)
+    loo = ch5.leave_one_out_areas(I)
     assert loo.size == fit.n and np.max(np.abs(loo / fit.area_m2 - 1)) < 1e-3
 
 
@@ -74,21 +73,21 @@ def test_the_low_pressure_and_low_height_readings_point_opposite_ways() -> None:
     assert f["low_heights"].area_m2 > f["other_heights"].area_m2
 
 
-def test_an_override_reaches_every_chapter_5_number() -> None:
-    a0, gap0, lp0 = ch5.area_robust(), ch5.hover_gap_max(), ch5.perimeter()
-    q0 = ch5.flow_check("table")["Q_rebuilt"].to_numpy()
-    with P.override(c_d=0.6):
-        assert ch5.area_robust() == pytest.approx(a0 * 0.5 / 0.6, rel=1e-12)
-        assert ch5.area_all() == pytest.approx(replication.rebuild("ch5.eq5_1.A_o_all"), rel=0)
-        np.testing.assert_allclose(ch5.flow_check("table")["Q_rebuilt"], q0, rtol=1e-12)
-        assert ch5.hover_gap_max() == gap0
-    with P.override(rho=1.2):
-        assert ch5.area_robust() == pytest.approx(a0 * math.sqrt(1.2 / 1.225), rel=1e-12)
-        assert ch5.hover_gap_max() == pytest.approx(gap0 * math.sqrt(1.2 / 1.225), rel=1e-12)
-    with P.override(c_do=0.5, cushion_length_m=1.5):
-        assert ch5.perimeter() == pytest.approx(2 * (1.5 + 0.722))
-        assert ch5.hover_gap_max() == pytest.approx(gap0 * 0.61 / 0.5 * lp0 / ch5.perimeter(), rel=1e-12)
-    assert ch5.area_robust() == a0 and ch5.perimeter() == lp0
+def test_the_inputs_reach_every_chapter_5_number() -> None:
+    a0, gap0, lp0 = ch5.area_robust(I), ch5.hover_gap_max(I), ch5.perimeter(I)
+    q0 = ch5.flow_check(I, "table")["Q_rebuilt"].to_numpy()
+    c_d = I.replace(c_d=0.6)
+    assert ch5.area_robust(c_d) == pytest.approx(a0 * 0.5 / 0.6, rel=1e-12)
+    assert ch5.area_all(c_d) == pytest.approx(ch5.LEDGER.rebuild("ch5.eq5_1.A_o_all", c_d), rel=0)
+    np.testing.assert_allclose(ch5.flow_check(c_d, "table")["Q_rebuilt"], q0, rtol=1e-12)
+    assert ch5.hover_gap_max(c_d) == gap0
+    rho = I.replace(rho=1.2)
+    assert ch5.area_robust(rho) == pytest.approx(a0 * math.sqrt(1.2 / 1.225), rel=1e-12)
+    assert ch5.hover_gap_max(rho) == pytest.approx(gap0 * math.sqrt(1.2 / 1.225), rel=1e-12)
+    leak = I.replace(c_do=0.5, cushion_length_m=1.5)
+    assert ch5.perimeter(leak) == pytest.approx(2 * (1.5 + 0.722))
+    assert ch5.hover_gap_max(leak) == pytest.approx(gap0 * 0.61 / 0.5 * lp0 / ch5.perimeter(leak), rel=1e-12)
+    assert ch5.area_robust(I) == a0 and ch5.perimeter(I) == lp0
 
 
 def test_the_eq_5_3_erratum_arithmetic() -> None:

@@ -1,4 +1,4 @@
-"""Unit tests of the ledger machinery (hoverlib.book.replication, hoverlib.ledger.report)."""
+"""The ledger rows: data/thesis_values.csv validated, the vocabulary, the check rules (hoverlib.ledger.rows)."""
 
 from __future__ import annotations
 
@@ -8,8 +8,6 @@ import pandas as pd
 import pytest
 
 from hoverlib import ledger
-from hoverlib.book import replication
-from hoverlib.ledger import report
 
 HEADER = (
     "id,chapter,source,quantity,thesis_value,printed_as,unit,rel_tol,abs_tol,"
@@ -113,20 +111,6 @@ def test_vocabulary_is_closed() -> None:
     assert set(led["evidence"]) <= set(ledger.EVIDENCE)
 
 
-def test_summary_counts_every_row_once() -> None:
-    led = ledger.load_ledger()
-    counts = replication.summary(led)
-    assert list(counts.index) == [*ledger.EVIDENCE, "all"]
-    assert list(counts.columns) == [*ledger.STATUSES, "all"]
-    assert counts.loc["all", "all"] == len(led)
-    for ev in ledger.EVIDENCE:
-        for st in ledger.STATUSES:
-            n = int(((led["evidence"] == ev) & (led["status"] == st)).sum())
-            assert counts.loc[ev, st] == n
-    # surrogate rows are never counted as reproduced
-    assert counts.loc["surrogate", "reproduced"] == 0
-
-
 def test_check_row_relative_tolerance() -> None:
     assert ledger.check_row(_row("reproduced", abs_tol="", rel_tol="0.05"), 0.33).ok
     assert not ledger.check_row(_row("reproduced", abs_tol="", rel_tol="0.01"), 0.33).ok
@@ -142,64 +126,3 @@ def test_check_row_nan_never_passes() -> None:
     assert not ledger.check_row(_row("reproduced"), float("nan")).ok
     assert not ledger.check_row(_row("misprint"), float("nan")).ok
     assert not ledger.check_row(_row("rebuilt only", thesis=""), float("nan")).ok
-
-
-def test_missing_rebuild_function_is_a_failure(tmp_path: Path) -> None:
-    led = ledger.load_ledger(_write(tmp_path, GOOD.replace("x.1", "no.such.row")))
-    _, failures = replication.check_all(led)
-    assert any("no.such.row" in f and "no rebuild function" in f for f in failures)
-    with pytest.raises(KeyError, match="no.such.row"):
-        replication.rebuild("no.such.row")
-
-
-def test_register_twice_is_refused() -> None:
-    ledger.register("test.only.row", lambda: 1.0)
-    with pytest.raises(ValueError, match="already has"):
-        ledger.register("test.only.row", lambda: 2.0)
-    ledger.unregister("test.only.row")
-
-
-def test_main_exit_code_reflects_failures(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]) -> None:
-    assert replication.main() == 0
-    real = ledger.load_ledger()
-
-    def tampered(path: object = None) -> pd.DataFrame:
-        df = real.copy()
-        i = df.index[df["status"] == "reproduced"][0]
-        df.loc[i, "thesis_value"] = str(float(df.loc[i, "thesis_value"]) * 3 + 1)
-        return df
-
-    monkeypatch.setattr(replication, "load_ledger", tampered)
-    assert replication.main() == 1
-    assert "out of tolerance" in capsys.readouterr().err
-
-
-@pytest.mark.parametrize(
-    ("printed", "n"), [("0.185", 3), ("135590", 5), ("0.069", 2), ("1.0", 2), ("0", 1), ("26.0", 3), ("2.2e-6", 2)]
-)
-def test_sig_figs(printed: str, n: int) -> None:
-    assert report.sig_figs(printed) == n
-
-
-def test_fmt_sig() -> None:
-    assert report.fmt_sig(0.48487, 3) == "0.485"
-    assert report.fmt_sig(135590.4, 6) == "135590"
-    assert report.fmt_sig(float("nan"), 3) == "—"
-    assert report.fmt_sig(1.234e-9, 2) == "1.2e-09"
-
-
-def test_landing_sentence_counts_only_judged_rows_as_thesis_numbers() -> None:
-    """The landing page's sentence: rebuilt-only rows are counted apart, the rest add up to the ledger."""
-    import re
-
-    from hoverlib.book import landing
-
-    counts = replication.summary()
-    text = landing.summary_sentence(counts)
-    total = int(counts.loc["all", "all"])
-    rebuilt = int(counts.loc["all", "rebuilt only"])
-    assert text.startswith(f"{total} ledger rows. {total - rebuilt} check a number the thesis prints: ")
-    assert f"{rebuilt} rebuilt only" in text and "thesis numbers" not in text
-    status = "|".join(map(re.escape, ledger.STATUSES))
-    named = sum(int(n) for n, _ in re.findall(r"(\d+) (" + status + r") \(", text))
-    assert named == total

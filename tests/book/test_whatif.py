@@ -11,7 +11,6 @@ import pytest
 
 from hoverlib import ledger
 from hoverlib.book import replication, whatif
-from hoverlib.thesis import parameters as P
 
 NB = "ch05_static_measurements"
 
@@ -46,7 +45,7 @@ def test_ledger_rows_of_a_notebook_follow_the_id_prefix() -> None:
     assert ids == [r for r in led["id"] if r.startswith("ch5.")]
     assert "ch4.cushion_area.L_times_W" not in ids
     every = [r for stem in whatif.chapter_notebooks() for r in whatif.ledger_ids(stem)]
-    assert len(every) == len(set(every)), "a led row belongs to two notebooks"
+    assert len(every) == len(set(every)), "a ledger row belongs to two notebooks"
     fake = pd.DataFrame({"id": ["ch6.x", "ch60.y", "appD.z", "ch6"]})
     assert whatif.ledger_ids("ch06_system_performance", fake) == ["ch6.x", "ch6"]
 
@@ -106,7 +105,8 @@ def test_c_d_scales_the_orifice_area_and_leaves_the_flow_rates() -> None:
     assert len(q) == 60 and not q["changes"].any()
     assert (q["status"] == q["what-if status"]).all()
     pd.testing.assert_series_equal(q["default"], q["what-if"], check_names=False)
-    assert P.active() == {}
+    again = whatif.compare(NB)
+    pd.testing.assert_series_equal(again["whatif_value"], rows["default_value"], check_names=False)
 
 
 def test_the_default_column_is_the_scorecard() -> None:
