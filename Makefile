@@ -63,8 +63,11 @@ whatif: $(STAMP)
 scorecard: $(STAMP)
 	$(BIN)/python -m hoverlib.replication
 
+## make lint: ruff, and the layer contracts of pyproject.toml (import-linter: layers import only downward,
+## no chapter imports another, no import circle)
 lint: $(STAMP)
 	$(BIN)/ruff check hoverlib tests tools benchmarks tests_browser book/_ext
+	$(BIN)/lint-imports --no-cache
 
 ## make bench [QUICK=1]: one table of timings (responses vs python-control, identification fits,
 ## each notebook, the whole book cold and cached); QUICK=1 is a seconds-long smoke run

@@ -1383,7 +1383,7 @@ CASES: list[Case] = [
         r"no chapter notebook 'ch05_static_measurments' in book/; did you mean ch05_static_measurements",
     ),
     Case(
-        "whatif.notebook_prefix.not_a_chapter", lambda p: whatif.notebook_prefix("intro"), r"'intro' is not a chapter"
+        "replication.page_prefix.not_a_chapter", lambda p: ledger.page_prefix("intro"), r"'intro' is not a chapter"
     ),
     Case("whatif.ledger_ids.not_a_chapter", lambda p: whatif.ledger_ids("scorecard"), r"'scorecard' is not a chapter"),
     Case(

@@ -1,8 +1,7 @@
 """Every chapter and appendix notebook has one ``parameters`` cell, and it is the registry's.
 
-The notebooks are read as they are in ``book/`` (engineers add chapters in
-parallel), against ``data/parameters.csv`` as it is: a notebook with no
-registry rows fails with a message saying what to add.
+The notebooks are read as they are in ``book/``, against ``data/parameters.csv``
+as it is: a notebook with no registry rows fails with a message saying what to add.
 """
 
 from __future__ import annotations

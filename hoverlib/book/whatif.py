@@ -51,7 +51,6 @@ __all__ = [
     "book_dir",
     "chapter_notebooks",
     "notebook_path",
-    "notebook_prefix",
     "ledger_ids",
     "parse_assignments",
     "implied_status",
@@ -111,13 +110,8 @@ def notebook_path(notebook: str) -> Path:
     return book_dir() / f"{stem}.ipynb"
 
 
-def notebook_prefix(notebook: str) -> str:
-    """The ledger-id prefix of a notebook: ``ch05_static_measurements`` -> ``"ch5"`` (:func:`hoverlib.ledger.page_prefix`)."""
-    return page_prefix(notebook)
-
-
 def ledger_ids(notebook: str, ledger: pd.DataFrame | None = None) -> list[str]:
-    """The ledger rows that belong to ``notebook``, in ledger order (:func:`hoverlib.ledger.page_rows`, the one rule)."""
+    """The ledger rows of ``notebook``, in ledger order (:func:`hoverlib.ledger.page_rows`: the one rule)."""
     return page_rows(page_prefix(notebook), ledger)
 
 
@@ -322,7 +316,7 @@ class WhatIf:
         if self.output is not None:
             lines.append(f"executed notebook: {_shown_path(self.output)}")
         if self.rows.empty:
-            lines[2] = f"(the ledger has no rows with ids starting {notebook_prefix(self.notebook)}.)"
+            lines[2] = f"(the ledger has no rows with ids starting {page_prefix(self.notebook)}.)"
         return "\n".join(lines)
 
 

@@ -35,8 +35,8 @@ def book_unchanged():
     ("stem", "prefix"),
     [("ch05_static_measurements", "ch5"), ("ch10_conclusions", "ch10"), ("appD_time_domain", "appD")],
 )
-def test_notebook_prefix(stem: str, prefix: str) -> None:
-    assert whatif.notebook_prefix(stem) == prefix
+def test_page_prefix(stem: str, prefix: str) -> None:
+    assert ledger.page_prefix(stem) == prefix
 
 
 def test_ledger_rows_of_a_notebook_follow_the_id_prefix() -> None:
@@ -55,7 +55,7 @@ def test_ledger_rows_of_a_notebook_follow_the_id_prefix() -> None:
     [
         (lambda: whatif.notebook_path("ch05_static_measurments"), ValueError, "did you mean ch05_static_measurements"),
         (lambda: whatif.notebook_path("scorecard"), ValueError, "no chapter notebook 'scorecard'"),
-        (lambda: whatif.notebook_prefix("intro"), ValueError, "not a chapter"),
+        (lambda: whatif.ledger_ids("intro"), ValueError, "not a chapter"),
         (lambda: whatif.parse_assignments(NB, ["cd=0.6"]), KeyError, "did you mean 'c_d'"),
         (lambda: whatif.parse_assignments(NB, ["density=1.2"]), KeyError, "known: c_d, rho"),
         (lambda: whatif.parse_assignments(NB, ["c_d"]), ValueError, "is not name=value"),
