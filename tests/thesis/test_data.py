@@ -14,7 +14,7 @@ from hoverlib import tables
 from hoverlib.tables import DataValidationError
 from hoverlib.thesis import constants, data
 
-DATA = Path(__file__).resolve().parents[1] / "data"
+DATA = Path(__file__).resolve().parents[2] / "data"
 
 # ------------------------------------------------------------------ helpers
 

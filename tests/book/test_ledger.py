@@ -64,7 +64,7 @@ def test_table_5_1_rows_match_the_csv() -> None:
 
 def test_table_5_1_tolerances_follow_the_rounding_rule() -> None:
     """The stored Q tolerances are the rounding rule of hoverlib.chapters.ch5, not hand-set."""
-    chk = ch5.flow_check("table").set_index("id")
+    chk = ch5.flow_check(ch5.Inputs.build(), "table").set_index("id")
     led = LEDGER.set_index("id")
     for rid, tol in chk["tol"].items():
         stored = float(led.loc[rid, "abs_tol"])

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from hoverlib import ledger
 
-BOOK = Path(__file__).resolve().parents[1] / "book"
+BOOK = Path(__file__).resolve().parents[2] / "book"
 PAGES = [BOOK / "errata.md", *sorted((BOOK / "errata").glob("*.md"))]
 STATUS_RE = "|".join(re.escape(s) for s in ledger.STATUSES)
 

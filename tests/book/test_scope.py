@@ -26,7 +26,7 @@ import pytest
 from hoverlib import ledger
 from hoverlib.book import scope
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 BOOK = REPO / "book"
 
 
