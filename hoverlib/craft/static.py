@@ -42,6 +42,9 @@ __all__ = [
     "cushion_perimeter",
     "hover_gap",
     "PcMap",
+    "printed_q_decimals",
+    "consistent_flow_rates",
+    "consistent_hover_gaps",
 ]
 
 
@@ -464,3 +467,69 @@ class PcMap:
         if vals[i] == 0:
             return float(hs[i])
         return float(optimize.brentq(lambda h: float(self(alpha_deg, h)) - p_cushion_kpa, hs[i], hs[i + 1]))
+
+
+# --------------------------------------------------------------------------- Table 5.1 read through Eqs 5.1 and 5.3
+
+
+def printed_q_decimals(table: pd.DataFrame) -> np.ndarray:
+    """The decimals of each printed Q of Table 5.1 (column ``Q_m3_s_decimals``), at least 2.
+
+    A printed Q of "0" is read at the table's flow resolution, 0.01 m^3/s.
+
+    Raises
+    ------
+    ValueError
+        if ``table`` lacks ``Q_m3_s_decimals`` (load it with ``with_decimals=True``).
+    """
+    _columns(table, {"Q_m3_s_decimals"})
+    return np.maximum(table["Q_m3_s_decimals"].to_numpy(), 2)
+
+
+def consistent_flow_rates(
+    table: pd.DataFrame,
+    pressure_decimals: object = 2,
+    c_d: float | None = None,
+    rho: float | None = None,
+) -> np.ndarray:
+    """Eq 5.1's flow rate of every cell of Table 5.1 at the A_o of the cells consistent with it (m^3/s).
+
+    The A_o of :func:`robust_orifice_fit` (pressures read to ``pressure_decimals``,
+    the printed Q to :func:`printed_q_decimals`), put back into Eq 5.1
+    (:func:`flow_rate`) at every cell's printed pressures: the flow rate a
+    misprinted Q should have been. ``c_d`` and ``rho`` default to the thesis's C_D and
+    the ISA density.
+
+    Raises
+    ------
+    ValueError
+        as :func:`robust_orifice_fit` and :func:`printed_q_decimals`.
+    """
+    q_dec = printed_q_decimals(table)
+    fit, _ = robust_orifice_fit(table, pressure_decimals, q_dec, c_d=c_d, rho=rho)
+    return flow_rate(table["P_L_kPa"], table["P_c_kPa"], fit.area_m2, c_d, rho)
+
+
+def consistent_hover_gaps(
+    table: pd.DataFrame,
+    perimeter_m: float,
+    pressure_decimals: object = 2,
+    c_d: float | None = None,
+    c_do: float | None = None,
+    rho: float | None = None,
+) -> pd.DataFrame:
+    """Eq 5.3 hover gap of every cell of Table 5.1 with the flow rate of Eq 5.1 (:func:`consistent_flow_rates`).
+
+    A misprinted Q (the cell h_n = +5, alpha = 20 prints 0.185 for about
+    0.48 m^3/s) would give a false gap; Eq 5.1's Q does not. Columns
+    ``h_n_cm``, ``alpha_deg``, ``P_c_kPa`` and the gap ``h_cm`` (cm).
+
+    Raises
+    ------
+    ValueError
+        as :func:`consistent_flow_rates` and :func:`hover_gap`.
+    """
+    q = consistent_flow_rates(table, pressure_decimals, c_d, rho)
+    out = table[["h_n_cm", "alpha_deg", "P_c_kPa"]].copy()
+    out["h_cm"] = 100 * hover_gap(q, table["P_c_kPa"].to_numpy(), perimeter_m, c_do, rho)
+    return out
