@@ -11,8 +11,8 @@
 * **Wave heights**: the significant height each printed filter implies, against
   the row's ``h_w`` (:func:`wave_height_check`).
 
-Equation numbers (8.16a/8.16b, 8.17a/8.17b) and the reader's parameters follow
-:mod:`hoverlib.chapters.ch8`.
+Equation numbers (8.16a/8.16b, 8.17a/8.17b) follow :mod:`hoverlib.chapters.ch8`. Table
+8.1 and its refits depend on none of the page's inputs.
 """
 
 from __future__ import annotations
@@ -25,35 +25,38 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
-from hoverlib.chapters.ch8.common import _MARKERS, _ax, _axes, _fmt, _half, _mag, _printed, register
+from hoverlib.chapters.ch8.common import LEDGER, MARKERS, ax_or_current, axes_or_new, fmt, half, mag, printed
 from hoverlib.craft import sea
 from hoverlib.thesis import data
-from hoverlib.thesis import parameters as P
 
 __all__ = [
     "COEFFS",
     "RANGE_SCAN",
     "RANGE_POINTS",
     "VALLEY_ERROR_RISE",
+    "TABLE_8_1_ROWS",
     "table_8_1",
     "printed_coefficients",
+    "wave_height",
+    "beaufort_numbers",
     "range_grid",
     "range_scan",
     "range_deviation",
     "RangeReading",
     "inferred_range",
+    "RangeDependence",
+    "range_dependence",
     "refit_table_8_1",
     "Table81Tolerance",
     "table_8_1_tolerances",
+    "Table81Rebuild",
     "table_8_1_rebuilt",
     "wave_height_check",
-    "beaufort_display",
-    "table_8_1_display",
-    "forms_display",
+    "BeaufortSeas",
+    "beaufort_seas",
+    "FormComparison",
+    "form_comparison",
     "default_omega_for",
-    "plot_spectra",
-    "plot_range_dependence",
-    "plot_table_8_1_fits",
 ]
 
 #: Table 8.1's coefficient columns, in order: ``(K_s, a_1, a_2, a_3, a_4)``.
@@ -96,11 +99,13 @@ def printed_coefficients(beaufort: int) -> np.ndarray:
     return rows[beaufort][1].copy()
 
 
-def _h_w(beaufort: int) -> float:
+def wave_height(beaufort: int) -> float:
+    """``h_w`` (m) of Table 8.1's Beaufort ``beaufort`` row, as printed."""
     return _rows_8_1()[beaufort][0]
 
 
-def _beauforts() -> list[int]:
+def beaufort_numbers() -> list[int]:
+    """The Beaufort numbers of Table 8.1's rows, in printed order (4 to 11)."""
     return list(_rows_8_1())
 
 
@@ -111,15 +116,15 @@ def range_grid(omega_max: float) -> np.ndarray:
     return np.linspace(omega_max / RANGE_POINTS, omega_max, RANGE_POINTS)
 
 
-@P.cache
+@functools.cache
 def _scan_fits(criterion: str) -> dict[tuple[int, float], np.ndarray]:
     """Refits of every row over each range of :data:`RANGE_SCAN` (continuation in ``w_max``)."""
     out: dict[tuple[int, float], np.ndarray] = {}
-    for b in _beauforts():
+    for b in beaufort_numbers():
         prev = None
         for wm in RANGE_SCAN:
             fit = sea.fit_sea_filter(
-                _h_w(b), omega=range_grid(wm), criterion=criterion, x0=prev, multistart=prev is None
+                wave_height(b), omega=range_grid(wm), criterion=criterion, x0=prev, multistart=prev is None
             )
             out[b, wm] = prev = fit.coefficients
     return out
@@ -154,15 +159,17 @@ def range_deviation(criterion: str = "amplitude") -> pd.Series:
     """RMS log-deviation of the 40 refitted coefficients from the printed ones, per ``w_max``."""
     fits = _scan_fits(criterion)
     return pd.Series(
-        {wm: _rms_log_deviation({b: fits[b, wm] for b in _beauforts()}) for wm in RANGE_SCAN},
+        {wm: _rms_log_deviation({b: fits[b, wm] for b in beaufort_numbers()}) for wm in RANGE_SCAN},
         name=f"rms log deviation ({criterion})",
     )
 
 
 def _fits_at(omega_max: float, criterion: str, start: dict[int, np.ndarray]) -> dict[int, sea.SeaFilterFit]:
     return {
-        b: sea.fit_sea_filter(_h_w(b), omega=range_grid(omega_max), criterion=criterion, x0=start[b], multistart=False)
-        for b in _beauforts()
+        b: sea.fit_sea_filter(
+            wave_height(b), omega=range_grid(omega_max), criterion=criterion, x0=start[b], multistart=False
+        )
+        for b in beaufort_numbers()
     }
 
 
@@ -184,7 +191,7 @@ class RangeReading:
     criterion: str
 
 
-@P.cache
+@functools.cache
 def inferred_range(criterion: str = "amplitude") -> RangeReading:
     """The range ``(0, w_max]`` over which ``criterion`` best reproduces all of Table 8.1.
 
@@ -198,7 +205,7 @@ def inferred_range(criterion: str = "amplitude") -> RangeReading:
 
     def start(w: float) -> dict[int, np.ndarray]:
         near = min(RANGE_SCAN, key=lambda x: abs(x - w))
-        return {b: fits[b, near] for b in _beauforts()}
+        return {b: fits[b, near] for b in beaufort_numbers()}
 
     def rms(w: float) -> float:
         return _rms_log_deviation({b: f.coefficients for b, f in _fits_at(w, criterion, start(w)).items()})
@@ -213,7 +220,7 @@ def inferred_range(criterion: str = "amplitude") -> RangeReading:
     return RangeReading(omega_max=w, half_width=half, rms=r0, criterion=criterion)
 
 
-@P.cache
+@functools.cache
 def refit_table_8_1(reading: str = "table", form: str = "s2") -> dict[int, sea.SeaFilterFit]:
     """Every row of Table 8.1 refitted.
 
@@ -226,11 +233,11 @@ def refit_table_8_1(reading: str = "table", form: str = "s2") -> dict[int, sea.S
     if reading == "table":
         rr = inferred_range()
         return {
-            b: sea.fit_sea_filter(_h_w(b), omega=range_grid(rr.omega_max), criterion="amplitude", form=form)
-            for b in _beauforts()
+            b: sea.fit_sea_filter(wave_height(b), omega=range_grid(rr.omega_max), criterion="amplitude", form=form)
+            for b in beaufort_numbers()
         }
     if reading == "printed":
-        return {b: sea.fit_sea_filter(_h_w(b), form=form) for b in _beauforts()}
+        return {b: sea.fit_sea_filter(wave_height(b), form=form) for b in beaufort_numbers()}
     raise ValueError(f"reading must be 'table' or 'printed', got {reading!r}")
 
 
@@ -255,14 +262,14 @@ class Table81Tolerance:
         return self.valley + self.range + self.rounding
 
 
-@P.cache
+@functools.cache
 def table_8_1_tolerances() -> dict[tuple[int, str], Table81Tolerance]:
     """:class:`Table81Tolerance` of every printed coefficient, keyed ``(beaufort, name)``."""
     rr = inferred_range()
     fits = refit_table_8_1("table")
-    printed = _printed("table_8_1")
+    cells = printed("table_8_1")
     out = {}
-    for i, b in enumerate(_beauforts()):
+    for i, b in enumerate(beaufort_numbers()):
         f = fits[b]
         lo, hi = (sea.fit_sea_filter(f.h_w, omega=range_grid(w), criterion="amplitude", x0=f.coefficients,
                                      multistart=False).coefficients
@@ -273,20 +280,70 @@ def table_8_1_tolerances() -> dict[tuple[int, str], Table81Tolerance]:
             out[b, name] = Table81Tolerance(
                 valley=float(band[k] / pr[k]),
                 range=float(max(abs(lo[k] - f.coefficients[k]), abs(hi[k] - f.coefficients[k])) / pr[k]),
-                rounding=_half(printed[name].iloc[i]) / pr[k],
+                rounding=half(cells[name].iloc[i]) / pr[k],
             )
     return out
 
 
-def table_8_1_rebuilt() -> pd.DataFrame:
-    """Table 8.1 rebuilt: per Beaufort row, printed and refitted coefficients and each set's error.
+@dataclass(frozen=True)
+class Table81Rebuild:
+    """Table 8.1 rebuilt (:func:`table_8_1_rebuilt`): the refits of every row beside the printed ones.
 
-    Columns: ``beaufort``, ``h_w``, then for each coefficient ``<c> printed``
-    and ``<c> refit`` (the table reading), then the amplitude error of the
-    printed set and of the refit on the reading's grid (``error printed``,
-    ``error refit``, their ratio ``printed/optimum``), and the same under Eq
-    8.17a as printed (``power error printed``, ``power error refit``).
+    ``frame``: per Beaufort row, ``beaufort``, ``h_w``, then for each coefficient
+    ``<c> printed`` and ``<c> refit`` (the table reading), then the amplitude error
+    of the printed set and of the refit on the reading's grid (``error printed``,
+    ``error refit``, their ratio ``printed/optimum``), and the same under Eq 8.17a as
+    printed (``power error printed``, ``power error refit``, ``power printed/optimum``).
+    ``fits`` and ``printed_fits`` are the refits of the two readings
+    (:func:`refit_table_8_1`), ``tolerances`` the rows' ledger tolerances
+    (:func:`table_8_1_tolerances`), ``omega_max`` the inferred range's upper end.
     """
+
+    frame: pd.DataFrame
+    fits: dict[int, sea.SeaFilterFit]
+    printed_fits: dict[int, sea.SeaFilterFit]
+    tolerances: dict[tuple[int, str], Table81Tolerance]
+    omega_max: float
+
+    def table(self) -> pd.DataFrame:
+        """Table 8.1 printed and rebuilt side by side (coefficients, errors, conditioning), formatted."""
+        rows = []
+        for _, r in self.frame.iterrows():
+            b = int(r["beaufort"])
+            rec: dict[str, str] = {"Beaufort": str(b), "h_w (m)": f"{r['h_w']:g}"}
+            cells = printed("table_8_1").set_index("beaufort")
+            for name in COEFFS:
+                rec[name] = f"{cells.loc[str(b), name]} | {fmt(r[f'{name} refit'])}"
+            worst = max(abs(r[f"{n} refit"] / r[f"{n} printed"] - 1) for n in COEFFS)
+            rec["refit vs printed (max %)"] = f"{100 * worst:.1f}"
+            rec["tolerance (min %)"] = f"{100 * min(self.tolerances[b, n].total for n in COEFFS):.1f}"
+            rec["amplitude error: printed/optimum"] = f"{r['printed/optimum']:.3f}"
+            rec["Eq 8.17a error: printed/optimum"] = f"{r['power printed/optimum']:.2f}"
+            rec["condition"] = f"{self.fits[b].condition:.2g}"
+            rows.append(rec)
+        return pd.DataFrame(rows).set_index("Beaufort")
+
+    def plot(self, axes=None):  # noqa: ANN001, ANN201 (matplotlib)
+        """Each row: Eq 8.15, the printed filter and the two refits, one panel per Beaufort number; the axes."""
+        axes = np.ravel(axes_or_new(axes, 2, 4, (14, 6), wspace=0.3, hspace=0.4))
+        for ax, b in zip(axes, beaufort_numbers(), strict=True):
+            h = wave_height(b)
+            w = np.linspace(0.02, 6 * sea.peak_frequency(h), 500)
+            ax.plot(w, sea.pierson_moskowitz(w, h), "k-", lw=1.4, label="Eq 8.15")
+            ax.plot(w, mag(sea.sea_filter(b), w) ** 2, "o", ms=3, markevery=25, mfc="none",
+                    label="Table 8.1 as printed")  # fmt: skip
+            ax.plot(w, self.fits[b].magnitude(w) ** 2, "--", label="refit, amplitude")
+            ax.plot(w, self.printed_fits[b].magnitude(w) ** 2, ":", lw=1.5, label="refit, Eq 8.17a")
+            ax.axvline(self.omega_max, color="0.6", lw=0.8)
+            ax.set_title(f"Beaufort {b} (h_w = {h:g} m)", fontsize=9)
+            ax.set_xlabel("ω (rad/s)", fontsize=8)
+        axes[0].legend(fontsize=7)
+        return axes
+
+
+@functools.cache
+def table_8_1_rebuilt() -> Table81Rebuild:
+    """Table 8.1 rebuilt: per Beaufort row, printed and refitted coefficients and each set's error."""
     rr = inferred_range()
     fits, pfits = refit_table_8_1("table"), refit_table_8_1("printed")
     rows = []
@@ -302,14 +359,10 @@ def table_8_1_rebuilt() -> pd.DataFrame:
         pe = sea.fit_error(pr, f.h_w, pf.omega, criterion="power")
         rec |= {"power error printed": pe, "power error refit": pf.error, "power printed/optimum": pe / pf.error}
         rows.append(rec)
-    return pd.DataFrame(rows)
+    return Table81Rebuild(pd.DataFrame(rows), fits, pfits, table_8_1_tolerances(), rr.omega_max)
 
 
-def _coefficient_rebuilder(b: int, k: int):
-    return lambda: float(refit_table_8_1("table")[b].coefficients[k])
-
-
-@P.cache
+@functools.cache
 def wave_height_check() -> pd.DataFrame:
     """The significant wave height each Table 8.1 filter implies, against its printed ``h_w``.
 
@@ -322,12 +375,12 @@ def wave_height_check() -> pd.DataFrame:
     """
     fits = refit_table_8_1("table")
     rows = []
-    for b in _beauforts():
+    for b in beaufort_numbers():
         D = sea.sea_filter(b)
         rows.append(
             {
                 "beaufort": b,
-                "h_w": _h_w(b),
+                "h_w": wave_height(b),
                 "H_s printed filter": sea.significant_wave_height(D),
                 "H_s refit": sea.significant_wave_height(fits[b].sys),
                 "H_s G3": sea.significant_wave_height(D, "two-sided G3"),
@@ -336,148 +389,166 @@ def wave_height_check() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: The ledger rows of Table 8.1: the five coefficients and the wave height of each Beaufort row.
+TABLE_8_1_ROWS = tuple(f"ch8.t8_1.B{b}.{c}" for b in range(4, 12) for c in (*COEFFS, "h_w"))
+
+
+def _coefficient_rebuilder(b: int, k: int):
+    return lambda inputs: float(refit_table_8_1("table")[b].coefficients[k])
+
+
 def _wave_height_rebuilder(b: int):
-    return lambda: float(wave_height_check().set_index("beaufort").loc[b, "H_s printed filter"])
+    return lambda inputs: float(wave_height_check().set_index("beaufort").loc[b, "H_s printed filter"])
 
 
 for _b in (4, 5, 6, 7, 8, 9, 10, 11):
     for _k, _name in enumerate(COEFFS):
-        register(f"ch8.t8_1.B{_b}.{_name}", _coefficient_rebuilder(_b, _k))
-    register(f"ch8.t8_1.B{_b}.h_w", _wave_height_rebuilder(_b))
+        LEDGER.register(f"ch8.t8_1.B{_b}.{_name}", _coefficient_rebuilder(_b, _k))
+    LEDGER.register(f"ch8.t8_1.B{_b}.h_w", _wave_height_rebuilder(_b))
 
 
-# --------------------------------------------------------------------------- page tables and figures
+# --------------------------------------------------------------------------- the sea states and the range
 
 
-def beaufort_display() -> pd.DataFrame:
-    """Table 8.1's sea states with the significant height Eq 8.15 and each printed filter imply (m).
+@dataclass(frozen=True)
+class BeaufortSeas:
+    """Table 8.1's eight sea states (:func:`beaufort_seas`): Eq 8.15 and the printed filters, and their heights.
 
-    Eq 8.15 in the per-hertz convention (``4 sqrt(m0) = 1.001 h_w``), per rad/s
-    and under Eq G3; the printed filter's ``|D|^2`` per hertz and under Eq G3.
+    ``spectra``: :func:`hoverlib.craft.sea.beaufort_table` (Eq 8.15's peak and
+    significant heights in each convention); ``filters``: :func:`wave_height_check`
+    (the heights the printed filters imply).
     """
-    bt = sea.beaufort_table()
-    wh = wave_height_check()
-    return pd.DataFrame(
-        {
-            "Beaufort": bt["beaufort"],
-            "h_w printed (m)": [f"{h:g}" for h in bt["wave_height_m"]],
-            "peak ω_p (rad/s)": [_fmt(x, 3) for x in bt["peak_rad_s"]],
-            "Eq 8.15 H_s per Hz": [_fmt(x, 4) for x in bt["H_s one-sided Hz"]],
-            "Eq 8.15 H_s per rad/s": [_fmt(x, 4) for x in bt["H_s one-sided rad/s"]],
-            "Eq 8.15 H_s, G3": [_fmt(x, 4) for x in bt["H_s two-sided G3"]],
-            "filter H_s per Hz": [_fmt(x, 4) for x in wh["H_s printed filter"]],
-            "filter H_s, G3": [_fmt(x, 4) for x in wh["H_s G3"]],
-        }
-    ).set_index("Beaufort")
+
+    spectra: pd.DataFrame
+    filters: pd.DataFrame
+
+    def table(self) -> pd.DataFrame:
+        """The sea states with the significant height Eq 8.15 and each printed filter imply (m), formatted.
+
+        Eq 8.15 in the per-hertz convention (``4 sqrt(m0) = 1.001 h_w``), per rad/s
+        and under Eq G3; the printed filter's ``|D|^2`` per hertz and under Eq G3.
+        """
+        bt, wh = self.spectra, self.filters
+        return pd.DataFrame(
+            {
+                "Beaufort": bt["beaufort"],
+                "h_w printed (m)": [f"{h:g}" for h in bt["wave_height_m"]],
+                "peak ω_p (rad/s)": [fmt(x, 3) for x in bt["peak_rad_s"]],
+                "Eq 8.15 H_s per Hz": [fmt(x, 4) for x in bt["H_s one-sided Hz"]],
+                "Eq 8.15 H_s per rad/s": [fmt(x, 4) for x in bt["H_s one-sided rad/s"]],
+                "Eq 8.15 H_s, G3": [fmt(x, 4) for x in bt["H_s two-sided G3"]],
+                "filter H_s per Hz": [fmt(x, 4) for x in wh["H_s printed filter"]],
+                "filter H_s, G3": [fmt(x, 4) for x in wh["H_s G3"]],
+            }
+        ).set_index("Beaufort")
+
+    def plot(self, ax=None):  # noqa: ANN001, ANN201 (matplotlib)
+        """Eq 8.15 for the eight sea states with each printed filter's ``|D(jw)|^2`` (dashed); the axes."""
+        ax = ax_or_current(ax)
+        w = np.linspace(0.05, 3.0, 600)
+        for i, (b, h) in enumerate(zip(self.filters["beaufort"], self.filters["h_w"], strict=True)):
+            line = ax.semilogy(w, sea.pierson_moskowitz(w, h), "-", marker=MARKERS[i], markevery=60, ms=4,
+                               label=f"B{b}, h_w = {h:g} m")[0]  # fmt: skip
+            ax.semilogy(w, mag(sea.sea_filter(int(b)), w) ** 2, "--", color=line.get_color(), lw=0.9)
+        ax.set(xlabel="ω (rad/s)", ylabel="S(ω) (m² s, per Hz)", ylim=(1e-3, 1e3),
+               title="Eq 8.15 (solid) and the Table 8.1 filters |D(jω)|² (dashed)")  # fmt: skip
+        ax.legend(fontsize=7, ncol=2)
+        return ax
 
 
-def table_8_1_display() -> pd.DataFrame:
-    """Table 8.1 printed and rebuilt side by side (coefficients, errors, conditioning), formatted."""
-    t = table_8_1_rebuilt()
-    fits = refit_table_8_1("table")
-    tol = table_8_1_tolerances()
-    rows = []
-    for _, r in t.iterrows():
-        b = int(r["beaufort"])
-        rec: dict[str, str] = {"Beaufort": str(b), "h_w (m)": f"{r['h_w']:g}"}
-        printed = _printed("table_8_1").set_index("beaufort")
-        for name in COEFFS:
-            rec[name] = f"{printed.loc[str(b), name]} | {_fmt(r[f'{name} refit'])}"
-        worst = max(abs(r[f"{n} refit"] / r[f"{n} printed"] - 1) for n in COEFFS)
-        rec["refit vs printed (max %)"] = f"{100 * worst:.1f}"
-        rec["tolerance (min %)"] = f"{100 * min(tol[b, n].total for n in COEFFS):.1f}"
-        rec["amplitude error: printed/optimum"] = f"{r['printed/optimum']:.3f}"
-        rec["Eq 8.17a error: printed/optimum"] = f"{r['power printed/optimum']:.2f}"
-        rec["condition"] = f"{fits[b].condition:.2g}"
-        rows.append(rec)
-    return pd.DataFrame(rows).set_index("Beaufort")
+def beaufort_seas() -> BeaufortSeas:
+    """Table 8.1's sea states: Eq 8.15's heights in each convention and the heights of the printed filters."""
+    return BeaufortSeas(sea.beaufort_table(), wave_height_check())
 
 
-def forms_display() -> pd.DataFrame:
-    """Both forms refitted per Beaufort row: relative errors of Eq 8.19 (s^2) and Eq 8.18 (s^3), formatted.
+@dataclass(frozen=True)
+class RangeDependence:
+    """How the refit depends on Table 8.1's unstated range (:func:`range_dependence`).
 
-    Columns: the relative error of each form under Eq 8.17a as printed
-    (``(0, 6 w_p]``) and under the table's reading (amplitude, ``(0, w_max]``),
-    and the printed Table 8.1 row scored by each criterion.
+    ``reading``: the inferred range (:func:`inferred_range`); ``deviation`` and
+    ``scan``: :func:`range_deviation` and :func:`range_scan` of each criterion
+    (``"amplitude"``, ``"power"``).
+    """
+
+    reading: RangeReading
+    deviation: dict[str, pd.Series]
+    scan: dict[str, pd.DataFrame]
+
+    def plot(self, axes=None):  # noqa: ANN001, ANN201 (matplotlib)
+        """The rms deviation and two rows' coefficients against ``w_max``, three panels; the axes."""
+        axes = axes_or_new(axes, 1, 3, (13, 3.8), wspace=0.3)
+        rr = self.reading
+        for crit, mk in (("amplitude", "o-"), ("power", "s--")):
+            dev = self.deviation[crit]
+            axes[0].plot(dev.index, dev.values, mk,
+                         label=f"{crit} criterion" + (" (Eq 8.17a)" if crit == "power" else ""))  # fmt: skip
+        axes[0].axvspan(rr.omega_max - rr.half_width, rr.omega_max + rr.half_width, color="0.85")
+        axes[0].axvline(rr.omega_max, color="k", lw=0.8)
+        axes[0].set(xlabel="upper end of the range ω_max (rad/s)", ylabel="rms log-deviation of 40 coefficients",
+                    title="Table 8.1 vs refits over (0, ω_max]")  # fmt: skip
+        axes[0].legend(fontsize=8)
+        for ax, b in zip(axes[1:], (4, 8), strict=True):
+            for crit, ls in (("amplitude", "-"), ("power", "--")):
+                sc = self.scan[crit]
+                sc = sc[sc["beaufort"] == b]
+                for k, name in enumerate(COEFFS):
+                    ax.plot(sc["omega_max"], sc[f"{name}/printed"], ls, marker=MARKERS[k], ms=4, color=f"C{k}",
+                            label=name if crit == "amplitude" else None)  # fmt: skip
+            ax.axhline(1.0, color="k", lw=0.8)
+            ax.axvline(rr.omega_max, color="k", lw=0.8)
+            ax.set(xlabel="ω_max (rad/s)", ylabel="refit / printed",
+                   title=f"Beaufort {b}: amplitude (—), Eq 8.17a (--)")  # fmt: skip
+            ax.legend(fontsize=7)
+        return axes
+
+
+def range_dependence() -> RangeDependence:
+    """The inferred range with the deviation and the scan of both criteria that it is read from."""
+    crits = ("amplitude", "power")
+    return RangeDependence(inferred_range(), {c: range_deviation(c) for c in crits}, {c: range_scan(c) for c in crits})
+
+
+@dataclass(frozen=True)
+class FormComparison:
+    """Both forms refitted per Beaufort row (:func:`form_comparison`): relative errors in %, per reading.
+
+    ``percent``: index Beaufort; for each reading (``Eq 8.17a``: as printed on
+    ``(0, 6 w_p]``; ``amplitude``: the table's reading on ``(0, w_max]``) the
+    relative error of the Eq 8.19 (s^2) and Eq 8.18 (s^3) refits and of the
+    printed Table 8.1 row scored by that criterion, in %.
+    """
+
+    percent: pd.DataFrame
+
+    def table(self) -> pd.DataFrame:
+        """The relative errors to two decimals."""
+        return self.percent.map(lambda x: f"{x:.2f}")
+
+
+def form_comparison() -> FormComparison:
+    """Both forms refitted per Beaufort row: relative errors of Eq 8.19 (s^2) and Eq 8.18 (s^3), and of Table 8.1.
+
+    Under Eq 8.17a as printed (``(0, 6 w_p]``) and under the table's reading
+    (amplitude, ``(0, w_max]``).
     """
     rr = inferred_range()
     out = []
-    for b in _beauforts():
-        h = _h_w(b)
-        rec = {"Beaufort": b}
+    for b in beaufort_numbers():
+        h = wave_height(b)
+        rec: dict[str, float] = {"Beaufort": b}
         for reading, label in (("printed", "Eq 8.17a"), ("table", "amplitude")):
             for form, eq in (("s2", "8.19"), ("s3", "8.18")):
                 f = refit_table_8_1(reading, form)[b]
-                rec[f"{label}: Eq {eq} refit (%)"] = f"{100 * f.relative_error:.2f}"
+                rec[f"{label}: Eq {eq} refit (%)"] = 100 * f.relative_error
             om = default_omega_for(h) if reading == "printed" else range_grid(rr.omega_max)
             crit = "power" if reading == "printed" else "amplitude"
             err = sea.fit_error(printed_coefficients(b), h, om, criterion=crit)
             norm = refit_table_8_1(reading, "s2")[b].error / refit_table_8_1(reading, "s2")[b].relative_error
-            rec[f"{label}: Table 8.1 (%)"] = f"{100 * err / norm:.2f}"
+            rec[f"{label}: Table 8.1 (%)"] = 100 * err / norm
         out.append(rec)
-    return pd.DataFrame(out).set_index("Beaufort")
+    return FormComparison(pd.DataFrame(out).set_index("Beaufort"))
 
 
 def default_omega_for(h_w: float) -> np.ndarray:
     """:func:`hoverlib.craft.sea.default_omega` (the grid of Eq 8.17a as printed on this page)."""
     return sea.default_omega(h_w)
-
-
-def plot_spectra(ax=None):
-    """Eq 8.15 for the eight sea states of Table 8.1 with each printed filter's ``|D(jw)|^2`` (dashed)."""
-    ax = _ax(ax)
-    w = np.linspace(0.05, 3.0, 600)
-    for i, b in enumerate(_beauforts()):
-        h = _h_w(b)
-        line = ax.semilogy(w, sea.pierson_moskowitz(w, h), "-", marker=_MARKERS[i], markevery=60, ms=4,
-                           label=f"B{b}, h_w = {h:g} m")[0]  # fmt: skip
-        ax.semilogy(w, _mag(sea.sea_filter(b), w) ** 2, "--", color=line.get_color(), lw=0.9)
-    ax.set(xlabel="ω (rad/s)", ylabel="S(ω) (m² s, per Hz)", ylim=(1e-3, 1e3),
-           title="Eq 8.15 (solid) and the Table 8.1 filters |D(jω)|² (dashed)")  # fmt: skip
-    ax.legend(fontsize=7, ncol=2)
-    return ax
-
-
-def plot_range_dependence(axes=None):
-    """How the refit depends on the unstated range: rms deviation and two rows' coefficients vs ``w_max``."""
-    axes = _axes(axes, 1, 3, (13, 3.8), wspace=0.3)
-    rr = inferred_range()
-    for crit, mk in (("amplitude", "o-"), ("power", "s--")):
-        dev = range_deviation(crit)
-        axes[0].plot(dev.index, dev.values, mk, label=f"{crit} criterion" + (" (Eq 8.17a)" if crit == "power" else ""))
-    axes[0].axvspan(rr.omega_max - rr.half_width, rr.omega_max + rr.half_width, color="0.85")
-    axes[0].axvline(rr.omega_max, color="k", lw=0.8)
-    axes[0].set(xlabel="upper end of the range ω_max (rad/s)", ylabel="rms log-deviation of 40 coefficients",
-                title="Table 8.1 vs refits over (0, ω_max]")  # fmt: skip
-    axes[0].legend(fontsize=8)
-    for ax, b in zip(axes[1:], (4, 8), strict=True):
-        for crit, ls in (("amplitude", "-"), ("power", "--")):
-            sc = range_scan(crit)
-            sc = sc[sc["beaufort"] == b]
-            for k, name in enumerate(COEFFS):
-                ax.plot(sc["omega_max"], sc[f"{name}/printed"], ls, marker=_MARKERS[k], ms=4, color=f"C{k}",
-                        label=name if crit == "amplitude" else None)  # fmt: skip
-        ax.axhline(1.0, color="k", lw=0.8)
-        ax.axvline(rr.omega_max, color="k", lw=0.8)
-        ax.set(xlabel="ω_max (rad/s)", ylabel="refit / printed", title=f"Beaufort {b}: amplitude (—), Eq 8.17a (--)")
-        ax.legend(fontsize=7)
-    return axes
-
-
-def plot_table_8_1_fits(axes=None):
-    """Each Table 8.1 row: Eq 8.15, the printed filter and the two refits, one panel per Beaufort number."""
-    axes = np.ravel(_axes(axes, 2, 4, (14, 6), wspace=0.3, hspace=0.4))
-    fits, pfits = refit_table_8_1("table"), refit_table_8_1("printed")
-    rr = inferred_range()
-    for ax, b in zip(axes, _beauforts(), strict=True):
-        h = _h_w(b)
-        w = np.linspace(0.02, 6 * sea.peak_frequency(h), 500)
-        ax.plot(w, sea.pierson_moskowitz(w, h), "k-", lw=1.4, label="Eq 8.15")
-        ax.plot(w, _mag(sea.sea_filter(b), w) ** 2, "o", ms=3, markevery=25, mfc="none", label="Table 8.1 as printed")
-        ax.plot(w, fits[b].magnitude(w) ** 2, "--", label="refit, amplitude")
-        ax.plot(w, pfits[b].magnitude(w) ** 2, ":", lw=1.5, label="refit, Eq 8.17a")
-        ax.axvline(rr.omega_max, color="0.6", lw=0.8)
-        ax.set_title(f"Beaufort {b} (h_w = {h:g} m)", fontsize=9)
-        ax.set_xlabel("ω (rad/s)", fontsize=8)
-    axes[0].legend(fontsize=7)
-    return axes

@@ -1,18 +1,17 @@
 """Ledger rebuilds of Chapter 8's Table 8.2 (§8.1.4): ``|D(jw)|`` of the design sea and ``|P(jw)|`` of the plant.
 
-* ``|D(jw)|`` is Eq 8.19 with the printed Beaufort-4 row of Table 8.1
-  (:func:`design_filter`, :func:`abs_d`), each cell judged within its rounding
+* ``|D(jw)|`` is Eq 8.19 with the printed Beaufort-4 row of Table 8.1 (the design
+  problem's sea filter, :func:`abs_d`), each cell judged within its rounding
   (:func:`abs_d_tolerance`); no filter of that form reproduces the whole column
   (:func:`table_8_2_d_free_fit`).
 * ``|P(jw)|``: §8.1.4 says "Eqn.7.9"; the column is compared with every heave model of
   Chapter 7 that it could mean (:func:`plant_candidates`) and reconstructed as a flat
-  plate (:func:`plant_reconstruction`).
+  plate (:func:`hoverlib.craft.design_problem.plant_reconstruction`).
 """
 
 from __future__ import annotations
 
 import functools
-import math
 from dataclasses import dataclass
 
 import control
@@ -20,31 +19,34 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
 
-from hoverlib.chapters.ch8.common import _fmt, _half, _halves, _mag, _omega_id, _printed, register
-from hoverlib.chapters.ch8.sea import COEFFS, _beauforts, printed_coefficients
+from hoverlib.chapters.ch8.common import (
+    LEDGER,
+    Inputs,
+    design_problem,
+    fmt,
+    half,
+    halves,
+    mag,
+    omega_id,
+    printed,
+)
+from hoverlib.chapters.ch8.sea import COEFFS, beaufort_numbers, printed_coefficients
 from hoverlib.craft import heave, sea
+from hoverlib.craft.design_problem import plant_reconstruction
 from hoverlib.thesis import constants, data
-from hoverlib.thesis import parameters as P
 
 __all__ = [
-    "RECONSTRUCTION_CELLS",
-    "design_filter",
+    "TABLE_8_2_ROWS",
     "table_8_2",
     "abs_d",
     "abs_d_tolerance",
     "table_8_2_d_check",
     "table_8_2_d_free_fit",
     "plant_candidates",
-    "PlantReconstruction",
-    "plant_reconstruction",
     "table_8_2_p_check",
-    "table_8_2_display",
+    "Table82Rebuild",
+    "table_8_2_rebuilt",
 ]
-
-
-def design_filter() -> control.TransferFunction:
-    """``D(s)`` of the design sea state: Table 8.1's row for parameter ``beaufort`` (thesis: 4)."""
-    return sea.sea_filter(int(P.get("beaufort")))
 
 
 @functools.cache
@@ -57,8 +59,8 @@ def table_8_2() -> pd.DataFrame:
     return _table_8_2().copy()
 
 
-def abs_d(omega: object) -> np.ndarray:
-    """``|D(jw)|`` of Eq 8.19 with the design row of Table 8.1 (:func:`design_filter`).
+def abs_d(inputs: Inputs, omega: object) -> np.ndarray:
+    """``|D(jw)|`` of Eq 8.19 with the design row of Table 8.1 (the page's ``beaufort``).
 
     Raises
     ------
@@ -68,44 +70,46 @@ def abs_d(omega: object) -> np.ndarray:
     w = np.atleast_1d(np.asarray(omega, dtype=float))
     if w.size == 0 or not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise ValueError(f"omega must be a non-empty array of finite positive frequencies (rad/s), got {omega!r}")
-    return np.array([abs(complex(design_filter()(1j * x))) for x in w])
+    D = design_problem(inputs).sea_filter
+    return np.array([abs(complex(D(1j * x))) for x in w])
 
 
-def abs_d_tolerance(omega: float) -> float:
+def abs_d_tolerance(inputs: Inputs, omega: float) -> float:
     """Relative tolerance of a printed ``|D(jw)|`` of Table 8.2 from rounding alone.
 
     The worst case of half a unit in the last printed digit of each of the
     five Table 8.1 coefficients (linearised), plus half a unit of the printed
     ``|D|`` itself (four significant figures, or three where printed so).
     """
-    b = int(P.get("beaufort"))
-    i = _beauforts().index(b)
-    printed = _printed("table_8_1")
+    b = inputs.beaufort
+    i = beaufort_numbers().index(b)
+    cells = printed("table_8_1")
     c = printed_coefficients(b)
     s = 1j * float(omega)
     den = s**4 + c[1] * s**3 + c[2] * s**2 + c[3] * s + c[4]
     # d ln|D| / d c_k
     sens = [1.0 / c[0]] + [-((s ** (4 - k)) / den).real for k in range(1, 5)]
-    halfs = [_half(printed[name].iloc[i]) for name in COEFFS]
+    halfs = [half(cells[name].iloc[i]) for name in COEFFS]
     rows = np.flatnonzero(np.isclose(table_8_2()["omega_rad_s"], float(omega)))
     if rows.size == 0:
         raise ValueError(f"Table 8.2 has no row at omega = {omega!r} rad/s")
-    cell = str(_printed("table_8_2")["abs_D"].iloc[int(rows[0])])
-    rel_print = _half(cell) / abs(float(cell))
+    cell = str(printed("table_8_2")["abs_D"].iloc[int(rows[0])])
+    rel_print = half(cell) / abs(float(cell))
     return float(sum(abs(x) * h for x, h in zip(sens, halfs, strict=True)) + rel_print)
 
 
-def table_8_2_d_check() -> pd.DataFrame:
-    """``|D(jw)|`` of Table 8.2 against Eq 8.19 (Beaufort 4), with each cell's rounding tolerance."""
+@functools.cache
+def table_8_2_d_check(inputs: Inputs) -> pd.DataFrame:
+    """``|D(jw)|`` of Table 8.2 against Eq 8.19 (the page's ``beaufort``, 4), with each cell's rounding tolerance."""
     t = table_8_2()
-    rebuilt = abs_d(t["omega_rad_s"])
+    rebuilt = abs_d(inputs, t["omega_rad_s"])
     out = pd.DataFrame({"omega_rad_s": t["omega_rad_s"], "printed": t["abs_D"], "Eq 8.19": rebuilt})
     out["error"] = out["printed"] / out["Eq 8.19"] - 1
-    out["rounding tolerance"] = [abs_d_tolerance(w) for w in t["omega_rad_s"]]
+    out["rounding tolerance"] = [abs_d_tolerance(inputs, w) for w in t["omega_rad_s"]]
     return out
 
 
-@P.cache
+@functools.cache  # printed data: depends on no input
 def table_8_2_d_free_fit() -> pd.DataFrame:
     """The best filter of the Eq 8.19 form through Table 8.2's |D| column (all cells but 0.25 rad/s).
 
@@ -119,19 +123,19 @@ def table_8_2_d_free_fit() -> pd.DataFrame:
     t = table_8_2()
     keep = ~np.isclose(t["omega_rad_s"], 0.25)
     w, y = t["omega_rad_s"].to_numpy()[keep], t["abs_D"].to_numpy()[keep]
-    cells = _printed("table_8_2")["abs_D"][keep]
-    half = _halves(cells) / y
+    cells = printed("table_8_2")["abs_D"][keep]
+    rounding = halves(cells) / y
 
     def res(c: np.ndarray) -> np.ndarray:
-        return np.log(_mag(sea.filter_tf(c, "s2"), w) / y)
+        return np.log(mag(sea.filter_tf(c, "s2"), w) / y)
 
     fit = least_squares(res, printed_coefficients(4), x_scale="jac")
-    m = _mag(sea.filter_tf(fit.x, "s2"), w)
-    return pd.DataFrame({"omega_rad_s": w, "printed": y, "free fit": m, "residual": m / y - 1, "rounding": half})
+    m = mag(sea.filter_tf(fit.x, "s2"), w)
+    return pd.DataFrame({"omega_rad_s": w, "printed": y, "free fit": m, "residual": m / y - 1, "rounding": rounding})
 
 
 def _abs_d_rebuilder(w: float):
-    return lambda: float(abs_d([w])[0])
+    return lambda inputs: float(abs_d(inputs, [w])[0])
 
 
 def plant_candidates() -> dict[str, control.TransferFunction]:
@@ -161,102 +165,70 @@ def plant_candidates() -> dict[str, control.TransferFunction]:
     }
 
 
-@dataclass(frozen=True)
-class PlantReconstruction:
-    """The flat-plate model that reproduces Table 8.2's ``|P(jw)|`` column (:func:`plant_reconstruction`).
-
-    ``P(s) = (2 zeta w_n s + w_n^2) / (s^2 + 2 zeta w_n s + w_n^2)`` (Eq 7.4's form)
-    fitted to the cells ``cells`` (rad/s); ``zeta_sd``, ``wn_sd``: standard
-    deviations from the printed cells' rounding (half a unit in the last digit,
-    read as uniform); ``sys``: the model; ``zeta_resonance``: the damping
-    ratio the 26 rad/s cell alone implies at Eq 7.11's ``w_n = 26``.
-    """
-
-    zeta: float
-    wn: float
-    zeta_sd: float
-    wn_sd: float
-    cells: tuple[float, ...]
-    zeta_resonance: float
-    sys: control.TransferFunction
-
-
-def _flat_plate(zeta: float, wn: float) -> control.TransferFunction:
-    return control.tf([2 * zeta * wn, wn * wn], [1.0, 2 * zeta * wn, wn * wn])
-
-
-#: Table 8.2 cells that a second-order model must match to say anything (the others are 1.0 at low w,
-#: and 5 rad/s repeats the 10 rad/s value): the |P| reconstruction is fitted to these.
-RECONSTRUCTION_CELLS = (2.5, 10.0, 26.0, 50.0)
-
-
-@P.cache
-def plant_reconstruction() -> PlantReconstruction:
-    """Least squares ``(zeta, w_n)`` of the flat-plate form to Table 8.2's |P| at 2.5, 10, 26 and 50 rad/s."""
-    t, tp = table_8_2(), _printed("table_8_2")
-    rows = [int(np.flatnonzero(np.isclose(t["omega_rad_s"], x))[0]) for x in RECONSTRUCTION_CELLS]
-    w = np.array(RECONSTRUCTION_CELLS)
-    y = t["abs_P"].to_numpy()[rows]
-    half = _halves(tp["abs_P"].iloc[rows])
-    sd = half / math.sqrt(3)  # rounding error read as uniform over +- half a unit
-
-    def res(p: np.ndarray) -> np.ndarray:
-        return (_mag(_flat_plate(p[0], p[1]), w) - y) / sd
-
-    fit = least_squares(res, [0.16, 26.0], x_scale=[0.01, 1.0])
-    cov = np.linalg.inv(fit.jac.T @ fit.jac)
-    p26 = float(y[list(RECONSTRUCTION_CELLS).index(26.0)])
-    zres = 1.0 / (2.0 * math.sqrt(p26**2 - 1.0))
-    return PlantReconstruction(
-        zeta=float(fit.x[0]), wn=float(fit.x[1]), zeta_sd=float(math.sqrt(cov[0, 0])),
-        wn_sd=float(math.sqrt(cov[1, 1])), cells=tuple(float(x) for x in w), zeta_resonance=zres,
-        sys=_flat_plate(float(fit.x[0]), float(fit.x[1])),
-    )  # fmt: skip
-
-
+@functools.cache  # printed data and the thesis's models: depends on no input
 def table_8_2_p_check() -> pd.DataFrame:
     """Table 8.2's ``|P(jw)|`` cell by cell against every candidate plant and the reconstruction."""
     t = table_8_2()
     w = t["omega_rad_s"].to_numpy()
     out = pd.DataFrame({"omega_rad_s": w, "printed": t["abs_P"]})
     for name, G in plant_candidates().items():
-        out[name] = _mag(G, w)
-    out["reconstruction"] = _mag(plant_reconstruction().sys, w)
+        out[name] = mag(G, w)
+    out["reconstruction"] = mag(plant_reconstruction().sys, w)
     return out
 
 
 def _abs_p_rebuilder(w: float):
-    return lambda: float(_mag(plant_candidates()["Eq 7.11"], np.array([w]))[0])
+    return lambda inputs: float(mag(plant_candidates()["Eq 7.11"], np.array([w]))[0])
 
 
-for _w in (0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 26.0, 50.0):
-    register(f"ch8.t8_2.D.w{_omega_id(_w)}", _abs_d_rebuilder(_w))
-    register(f"ch8.t8_2.P.w{_omega_id(_w)}", _abs_p_rebuilder(_w))
+_OMEGAS = (0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 26.0, 50.0)
+for _w in _OMEGAS:
+    LEDGER.register(f"ch8.t8_2.D.w{omega_id(_w)}", _abs_d_rebuilder(_w))
+    LEDGER.register(f"ch8.t8_2.P.w{omega_id(_w)}", _abs_p_rebuilder(_w))
 
-register("ch8.t8_2.P.zeta_reconstructed", lambda: plant_reconstruction().zeta)
-register("ch8.t8_2.P.wn_reconstructed", lambda: plant_reconstruction().wn)
+LEDGER.register("ch8.t8_2.P.zeta_reconstructed", lambda inputs: plant_reconstruction().zeta)
+LEDGER.register("ch8.t8_2.P.wn_reconstructed", lambda inputs: plant_reconstruction().wn)
+
+#: The ledger rows of Table 8.2, in ledger order: ``|D|`` and ``|P|`` at each frequency, the reconstruction.
+TABLE_8_2_ROWS = (
+    *(f"ch8.t8_2.D.w{omega_id(w)}" for w in _OMEGAS),
+    *(f"ch8.t8_2.P.w{omega_id(w)}" for w in _OMEGAS),
+    "ch8.t8_2.P.zeta_reconstructed",
+    "ch8.t8_2.P.wn_reconstructed",
+)
 
 
 # --------------------------------------------------------------------------- page table
 
 
-def table_8_2_display() -> pd.DataFrame:
-    """Table 8.2 printed and rebuilt: ``|D|`` (Eq 8.19) and ``|P|`` (Eq 7.11 and the reconstruction), formatted."""
-    d = table_8_2_d_check()
-    p = table_8_2_p_check()
-    tp = _printed("table_8_2")
-    return pd.DataFrame(
-        {
-            "ω (rad/s)": tp["omega_rad_s"],
-            "|D| printed": tp["abs_D"],
-            "|D| Eq 8.19": [_fmt(x, 4) for x in d["Eq 8.19"]],
-            "|D| error (%)": [f"{100 * x:+.2f}" for x in d["error"]],
-            "|D| rounding (%)": [f"{100 * x:.2f}" for x in d["rounding tolerance"]],
-            "|P| printed": tp["abs_P"],
-            "|P| Eq 7.9 (7.10)": [f"{x:.4f}" for x in p["Eq 7.9 (Eq 7.10)"]],
-            "|P| Eq 7.11": [f"{x:.4f}" for x in p["Eq 7.11"]],
-            "|P| Eq 7.11 quadratic": [f"{x:.4f}" for x in p["Eq 7.11 quadratic"]],
-            "|P| Eq 7.12": [f"{x:.4f}" for x in p["Eq 7.12"]],
-            "|P| reconstruction": [f"{x:.4f}" for x in p["reconstruction"]],
-        }
-    ).set_index("ω (rad/s)")
+@dataclass(frozen=True)
+class Table82Rebuild:
+    """Table 8.2 rebuilt (:func:`table_8_2_rebuilt`): ``d`` and ``p``, :func:`table_8_2_d_check` and ``_p_check``."""
+
+    d: pd.DataFrame
+    p: pd.DataFrame
+
+    def table(self) -> pd.DataFrame:
+        """Table 8.2 printed and rebuilt: ``|D|`` (Eq 8.19) and ``|P|`` (Eq 7.11 and the reconstruction), formatted."""
+        d, p = self.d, self.p
+        tp = printed("table_8_2")
+        return pd.DataFrame(
+            {
+                "ω (rad/s)": tp["omega_rad_s"],
+                "|D| printed": tp["abs_D"],
+                "|D| Eq 8.19": [fmt(x, 4) for x in d["Eq 8.19"]],
+                "|D| error (%)": [f"{100 * x:+.2f}" for x in d["error"]],
+                "|D| rounding (%)": [f"{100 * x:.2f}" for x in d["rounding tolerance"]],
+                "|P| printed": tp["abs_P"],
+                "|P| Eq 7.9 (7.10)": [f"{x:.4f}" for x in p["Eq 7.9 (Eq 7.10)"]],
+                "|P| Eq 7.11": [f"{x:.4f}" for x in p["Eq 7.11"]],
+                "|P| Eq 7.11 quadratic": [f"{x:.4f}" for x in p["Eq 7.11 quadratic"]],
+                "|P| Eq 7.12": [f"{x:.4f}" for x in p["Eq 7.12"]],
+                "|P| reconstruction": [f"{x:.4f}" for x in p["reconstruction"]],
+            }
+        ).set_index("ω (rad/s)")
+
+
+def table_8_2_rebuilt(inputs: Inputs) -> Table82Rebuild:
+    """Table 8.2's ``|D|`` column against Eq 8.19 and its ``|P|`` column against the candidate plants."""
+    return Table82Rebuild(table_8_2_d_check(inputs), table_8_2_p_check())
