@@ -18,14 +18,15 @@ public names of the modules that rebuild the chapter, one section each:
     the fan as control input (§9.2.1): Fig 9.6 from Table 5.1, the asymmetry of the
     pressure authority, moving the operating point, the blade-section Reynolds number;
 :mod:`hoverlib.chapters.ch9.common`
-    what they share: the two cases and their heave models, the model-to-full-scale
+    what they share: the page's inputs (:class:`Inputs`) and ledger rows (:data:`LEDGER`,
+    :func:`compare`), the two cases and their heave models, the model-to-full-scale
     Froude scaling, the full-scale sea of Eq 8.15 and the transmissibility of a heave
-    model, the ledger ids and the page's table formatter.
+    model, and the page's table formatter.
 
 Every result that depends on a reader's parameter (``data/parameters.csv``, notebook
-``ch09_system_synthesis``; the optimal designs also read Chapter 8's ``plant_model``,
-``noise_power``, ``lam_design`` and ``beaufort``) reads it with
-:func:`hoverlib.thesis.parameters.get` and is cached with :func:`hoverlib.thesis.parameters.cache`.
+``ch09_system_synthesis``; Chapter 8's design problem, :mod:`hoverlib.craft.design_problem`,
+at the page's own ``plant_model``, ``noise_power``, ``lam_design`` and ``beaufort``) takes
+the page's :class:`Inputs` as its first argument and is cached on it.
 """
 
 from __future__ import annotations

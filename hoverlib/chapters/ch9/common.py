@@ -10,10 +10,11 @@ share: the cases and models, the model-to-full-scale scaling (and its two ledger
 rows), the full-scale sea of Eq 8.15 and the transmissibility of a heave model, and the
 page's table formatter.
 
-Inputs are read through :func:`hoverlib.thesis.parameters.get` (declared in
-``data/parameters.csv`` for the notebook ``ch09_system_synthesis``) and
-:func:`hoverlib.thesis.constants.get`; results are cached with
-:func:`hoverlib.thesis.parameters.cache`, so a what-if override reaches them.
+The page's inputs are :class:`Inputs` (declared in ``data/parameters.csv`` for the
+notebook ``ch09_system_synthesis``, Chapter 8's design problem among them: its own
+``beaufort``, ``noise_power``, ``plant_model`` and ``lam_design``); every function that
+depends on one takes them as its first argument and is cached on them. Constants that
+are no parameter of the page are :func:`hoverlib.thesis.constants.get`.
 
 Models used (and where they come from)
 --------------------------------------
@@ -29,13 +30,17 @@ Models used (and where they come from)
   is a density *per hertz*, m^2/Hz, and its significant wave height
   ``4 sqrt(m0)`` equals ``h_w`` (the convention settled in :mod:`hoverlib.craft.sea`;
   :func:`sea_psd_hz`).
-* Optimal designs: Chapter 8's Wiener and LQG designs on the craft, in
+* Optimal designs: Chapter 8's Wiener and LQG designs on the craft
+  (:class:`hoverlib.craft.design_problem.DesignProblem`), in
   :mod:`hoverlib.chapters.ch9.ride_index`.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+from dataclasses import dataclass
+from typing import ClassVar
 
 import control
 import numpy as np
@@ -43,14 +48,16 @@ import pandas as pd
 
 from hoverlib import ride
 from hoverlib.craft import heave, sea
-from hoverlib.ledger import rebuilds
-from hoverlib.thesis import constants, models
-from hoverlib.thesis import parameters as P
+from hoverlib.ledger import Chapter
+from hoverlib.ledger.report import fmt_sig
+from hoverlib.thesis import constants, data, models
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
-    "NOTEBOOK",
+    "Inputs",
+    "LEDGER",
+    "compare",
     "CASES",
-    "ledger_ids",
     "open_loop",
     "closed_loop",
     "model",
@@ -61,21 +68,39 @@ __all__ = [
     "cushion_average",
     "transmissibility",
     "full_scale_transmissibility",
+    "beaufort_rows",
     "page_table",
 ]
 
-NOTEBOOK = "ch09_system_synthesis"
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 9 page's inputs (``data/parameters.csv``, notebook ``ch09_system_synthesis``)."""
+
+    NOTEBOOK: ClassVar[str] = "ch09_system_synthesis"
+    exposure_h: float
+    wave_height_cm: float
+    n_waves_10ft: int
+    cushion_pressure_op_kpa: float
+    f_t_hz: float
+    beaufort_example: int
+    fan_alpha_op_deg: float
+    fan_delta_alpha_deg: float
+    fan_h_n_cm: float
+    fan_gap_cm: float
+    nu_air_m2_s: float
+    cushion_averaging: bool
+    beaufort: int
+    noise_power: float
+    lam_design: float
+    plant_model: str
+
+
+LEDGER = Chapter("ch9", Inputs)
+compare = LEDGER.compare
 
 #: The two cases the thesis compares (Figs 6.4, 9.1): system off and on.
 CASES = ("control off (Eq 7.11)", "control on (Eq 7.12)")
-
-
-def ledger_ids() -> list[str]:
-    """The ids of the Chapter 9 ledger rows, in ledger order."""
-    from hoverlib.ledger import load_ledger
-
-    ledger = load_ledger()
-    return ledger.loc[ledger["chapter"] == "9", "id"].tolist()
 
 
 # --------------------------------------------------------------------------- models
@@ -106,8 +131,8 @@ def model(case: str) -> control.TransferFunction:
     raise ValueError(f"unknown case {case!r}; use one of {CASES}")
 
 
-@P.cache
-def scaling() -> ride.FroudeScaling:
+@functools.cache
+def scaling(inputs: Inputs) -> ride.FroudeScaling:
     """Model-to-full-scale Froude scaling at the thesis's 0.19, in the arm's field from the hover balance.
 
     ``g_model = P_c A_e / m`` with the operating cushion pressure (parameter
@@ -117,7 +142,7 @@ def scaling() -> ride.FroudeScaling:
     """
     return ride.FroudeScaling.from_lift_balance(
         constants.get("model_scale"),
-        P.get("cushion_pressure_op_kpa"),
+        inputs.cushion_pressure_op_kpa,
         constants.get("cushion_area_m2"),
         constants.get("mass_total_kg"),
         constants.get("g_m_s2"),
@@ -149,9 +174,9 @@ def sea_psd_hz(f_hz: object, h_w_m: float) -> np.ndarray:
     return sea.pierson_moskowitz(2 * np.pi * f, h_w_m)
 
 
-def sea_frequency_grid() -> np.ndarray:
+def sea_frequency_grid(inputs: Inputs) -> np.ndarray:
     """Full-scale frequency grid of the sea-state integrals (Hz): 0.01 Hz to ``f_t_hz``, 4000 log-spaced points."""
-    return np.geomspace(0.01, P.get("f_t_hz"), 4000)
+    return np.geomspace(0.01, inputs.f_t_hz, 4000)
 
 
 def significant_height(h_w_m: float) -> float:
@@ -180,7 +205,7 @@ def cushion_average(f_hz: object) -> np.ndarray:
 
 
 def transmissibility(
-    sys_full: control.TransferFunction, f_hz: object, averaged: bool | None = None
+    inputs: Inputs, sys_full: control.TransferFunction, f_hz: object, averaged: bool | None = None
 ) -> np.ndarray:
     """``|a/h_w|`` at full scale, (m/s^2)/m, of a full-scale heave model ``h/h_w``: ``(2 pi f)^2 |G(j 2 pi f)|``.
 
@@ -205,13 +230,13 @@ def transmissibility(
         )
     f = _frequencies(f_hz)
     out = (2 * np.pi * f) ** 2 * np.abs(sys_full(2j * np.pi * f))
-    if P.get("cushion_averaging") if averaged is None else averaged:
+    if inputs.cushion_averaging if averaged is None else averaged:
         out = out * cushion_average(f)
     return out
 
 
 def full_scale_transmissibility(
-    sys: control.TransferFunction, f_hz: object, averaged: bool | None = None
+    inputs: Inputs, sys: control.TransferFunction, f_hz: object, averaged: bool | None = None
 ) -> np.ndarray:
     """``|a/h_w|`` at full scale, (m/s^2)/m: ``(2 pi f)^2 |G(j 2 pi f / k)|``, ``k`` the Froude frequency factor.
 
@@ -220,27 +245,24 @@ def full_scale_transmissibility(
     at ``f / k``; the acceleration per unit wave height is ``omega^2`` times it
     (:func:`transmissibility` of the Froude-scaled model).
     """
-    return transmissibility(ride.scale_frequency(sys, scaling().frequency), f_hz, averaged)
+    return transmissibility(inputs, ride.scale_frequency(sys, scaling(inputs).frequency), f_hz, averaged)
 
 
-def _beaufort_rows() -> pd.DataFrame:
-    from hoverlib.thesis import data
-
+def beaufort_rows() -> pd.DataFrame:
+    """Table 8.1's Beaufort numbers and wave heights (columns ``beaufort``, ``wave_height_m``), as printed."""
     return data.load_table_8_1()[["beaufort", "wave_height_m"]]
 
 
-
-@rebuilds("ch9.scaling.g_model")
-def _g_model() -> float:
+@LEDGER.rebuilds("ch9.scaling.g_model")
+def _g_model(inputs: Inputs) -> float:
     """Effective gravity of the arm's field from the hover balance (m/s^2)."""
-    return scaling().g_model
+    return scaling(inputs).g_model
 
 
-@rebuilds("ch9.scaling.f_heave_full")
-def _f_heave_full() -> float:
+@LEDGER.rebuilds("ch9.scaling.f_heave_full")
+def _f_heave_full(inputs: Inputs) -> float:
     """Natural frequency of the flat-plate heave mode (Eq 7.11, 26 rad/s) at full scale (Hz)."""
-    return math.sqrt(models.C_7_11[-1]) / (2 * math.pi) * scaling().frequency
-
+    return math.sqrt(models.C_7_11[-1]) / (2 * math.pi) * scaling(inputs).frequency
 
 
 def page_table(df: pd.DataFrame, sig: int = 3) -> pd.DataFrame:
@@ -251,7 +273,6 @@ def page_table(df: pd.DataFrame, sig: int = 3) -> pd.DataFrame:
     """
     if not isinstance(df, pd.DataFrame):
         raise ValueError(f"df must be a pandas DataFrame, got {type(df).__name__}")
-    from hoverlib.ledger.report import fmt_sig
 
     def cell(x: object) -> object:
         if isinstance(x, bool | np.bool_):

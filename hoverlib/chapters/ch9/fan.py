@@ -9,17 +9,16 @@ wind-tunnel test (:func:`reynolds_number`, ledger row ``ch9.s9_2_1.reynolds``).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
-from hoverlib.chapters import ch5
+from hoverlib.chapters.ch9.common import LEDGER, Inputs
 from hoverlib.craft import static
-from hoverlib.ledger import rebuilds
-from hoverlib.thesis import constants
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis import constants, data
 
 __all__ = [
     "FanCurves",
@@ -98,36 +97,42 @@ def _pc_at_gap(gaps: pd.DataFrame, alpha: int, gap_cm: float) -> float:
     raise ValueError(f"no pair of heights in Table 5.1 brackets the gap {gap_cm:g} cm at alpha = {alpha} deg")
 
 
-@P.cache
-def fan_curves() -> FanCurves:
-    """Both Fig 9.6 curves at the parameters ``fan_h_n_cm`` and ``fan_gap_cm`` (Table 5.1, via ``rebuild.ch5``)."""
-    t = ch5.table()
+@functools.cache
+def fan_curves(inputs: Inputs) -> FanCurves:
+    """Both Fig 9.6 curves at the page's ``fan_h_n_cm`` and ``fan_gap_cm`` (Table 5.1)."""
+    t = _table_5_1()
     pc_map = static.PcMap(t)
     alphas = pc_map.alpha
-    h_n = float(P.get("fan_h_n_cm"))
-    gap = float(P.get("fan_gap_cm"))
+    h_n = inputs.fan_h_n_cm
+    gap = inputs.fan_gap_cm
     at_h = pc_map(alphas, np.full_like(alphas, h_n))
     at_g = np.array([_pc_at_gap(_gaps_eq5_1(), int(a), gap) for a in alphas])
     return FanCurves(alphas, at_h, at_g, h_n, gap)
 
 
-@P.cache
+@functools.cache  # printed data: depends on no input
+def _table_5_1() -> pd.DataFrame:
+    return data.load_table_5_1(with_decimals=True)
+
+
+@functools.cache  # printed data at the thesis's coefficients and cushion (Chapter 5's defaults)
 def _gaps_eq5_1() -> pd.DataFrame:
     """Eq 5.3 hover gaps of Table 5.1 with the flow rate of Eq 5.1 at the printed pressures.
 
     The printed Q of the cell h_n = +5, alpha = 20 is a misprint (0.185 for
     about 0.48 m^3/s, errata of Chapter 5); the gap from it would put a false
     dip into the fixed-gap curve, so every cell uses Eq 5.1's Q (the others
-    agree with their printed Q within rounding, :func:`hoverlib.chapters.ch5.flow_check`).
+    agree with their printed Q within rounding, as the Chapter 5 page shows):
+    :func:`hoverlib.craft.static.consistent_hover_gaps` at the thesis's C_D, C_DO,
+    air density and cushion perimeter.
     """
-    t = ch5.table()
-    q = ch5.flow_check("table")["Q_rebuilt"].to_numpy()
-    out = t[["h_n_cm", "alpha_deg", "P_c_kPa"]].copy()
-    out["h_cm"] = 100 * static.hover_gap(q, t["P_c_kPa"].to_numpy(), ch5.perimeter())
-    return out
+    perimeter = static.cushion_perimeter(constants.get("cushion_length_m"), constants.get("cushion_width_m"))
+    return static.consistent_hover_gaps(_table_5_1(), perimeter)
 
 
-def fan_authority(which: str = "height", alpha_op: float | None = None, delta: float | None = None) -> dict:
+def fan_authority(
+    inputs: Inputs, which: str = "height", alpha_op: float | None = None, delta: float | None = None
+) -> dict:
     """Pressure authority either side of the operating point on curve ``which``.
 
     Returns the slopes (kPa/deg) over ``[alpha_op - delta, alpha_op]`` and
@@ -142,13 +147,13 @@ def fan_authority(which: str = "height", alpha_op: float | None = None, delta: f
         For an unknown curve ``which``, a non-finite ``alpha_op``, a ``delta`` that
         is not positive and finite, or a window outside Table 5.1's 0-20 deg.
     """
-    a0 = P.get("fan_alpha_op_deg") if alpha_op is None else float(alpha_op)
-    d = P.get("fan_delta_alpha_deg") if delta is None else float(delta)
+    a0 = inputs.fan_alpha_op_deg if alpha_op is None else float(alpha_op)
+    d = inputs.fan_delta_alpha_deg if delta is None else float(delta)
     if not math.isfinite(a0):
         raise ValueError(f"alpha_op must be a finite blade angle (deg), got {alpha_op!r}")
     if not (math.isfinite(d) and d > 0):
         raise ValueError(f"delta must be a positive, finite blade-angle step (deg), got {delta!r}")
-    c = fan_curves()
+    c = fan_curves(inputs)
     p_lo, p0, p_hi = c.pc([a0 - d, a0, a0 + d], which)
     return {
         "curve": which, "alpha_op_deg": a0, "delta_deg": d, "P_c at alpha_op (kPa)": p0,
@@ -157,24 +162,24 @@ def fan_authority(which: str = "height", alpha_op: float | None = None, delta: f
     }
 
 
-@rebuilds("ch9.s9_2_1.asymmetry.height")
-def _asym_height() -> float:
+@LEDGER.rebuilds("ch9.s9_2_1.asymmetry.height")
+def _asym_height(inputs: Inputs) -> float:
     """dP_down/dP_up for +-delta about the operating point, fixed nominal height."""
-    return float(fan_authority("height")["dP_down / dP_up"])
+    return float(fan_authority(inputs, "height")["dP_down / dP_up"])
 
 
-@rebuilds("ch9.s9_2_1.asymmetry.gap")
-def _asym_gap() -> float:
+@LEDGER.rebuilds("ch9.s9_2_1.asymmetry.gap")
+def _asym_gap(inputs: Inputs) -> float:
     """dP_down/dP_up for +-delta about the operating point, fixed hover gap."""
-    return float(fan_authority("gap")["dP_down / dP_up"])
+    return float(fan_authority(inputs, "gap")["dP_down / dP_up"])
 
 
-@P.cache
-def fan_authority_by_height() -> pd.DataFrame:
+@functools.cache
+def fan_authority_by_height(inputs: Inputs) -> pd.DataFrame:
     """The asymmetry at every nominal height of Table 5.1 (fixed-height curves), for robustness."""
-    t = ch5.table()
+    t = _table_5_1()
     pc_map = static.PcMap(t)
-    a0, d = P.get("fan_alpha_op_deg"), P.get("fan_delta_alpha_deg")
+    a0, d = inputs.fan_alpha_op_deg, inputs.fan_delta_alpha_deg
     rows = []
     for h in pc_map.h_n[::-1]:
         p_lo, p0, p_hi = pc_map([a0 - d, a0, a0 + d], [h, h, h])
@@ -183,8 +188,8 @@ def fan_authority_by_height() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("h_n (cm)")
 
 
-@P.cache
-def operating_point_move(which: str = "height") -> pd.DataFrame:
+@functools.cache
+def operating_point_move(inputs: Inputs, which: str = "height") -> pd.DataFrame:
     """What moving the operating point would buy: symmetric authority ``min(dP_down, dP_up)`` against alpha_op.
 
     At each candidate operating point the fan speed is raised so that the
@@ -196,8 +201,8 @@ def operating_point_move(which: str = "height") -> pd.DataFrame:
     the blade-oscillation angle (5°) or whose speed exceeds the 7000 rpm design
     speed are flagged.
     """
-    a_now, d = P.get("fan_alpha_op_deg"), P.get("fan_delta_alpha_deg")
-    c = fan_curves()
+    a_now, d = inputs.fan_alpha_op_deg, inputs.fan_delta_alpha_deg
+    c = fan_curves(inputs)
     p_now = float(c.pc(a_now, which))
     n0 = constants.get("fan_speed_rpm")
     rows = []
@@ -214,7 +219,7 @@ def operating_point_move(which: str = "height") -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("alpha_op (deg)")
 
 
-@rebuilds("ch9.s9_2_1.reynolds")
-def reynolds_number() -> float:
-    """Blade-section Reynolds number ``V c / nu`` at the §9.2.1 wind-tunnel speed and chord."""
-    return constants.get("wind_tunnel_speed_m_s") * constants.get("blade_chord_m") / P.get("nu_air_m2_s")
+@LEDGER.rebuilds("ch9.s9_2_1.reynolds")
+def reynolds_number(inputs: Inputs) -> float:
+    """Blade-section Reynolds number ``V c / nu`` at the §9.2.1 wind-tunnel speed and chord (``nu_air_m2_s``)."""
+    return constants.get("wind_tunnel_speed_m_s") * constants.get("blade_chord_m") / inputs.nu_air_m2_s

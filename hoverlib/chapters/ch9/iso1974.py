@@ -9,17 +9,16 @@ ledger rows ``ch9.fig9_1.exposure.model.*``).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
 
 from hoverlib import lti, ride
-from hoverlib.chapters.ch9.common import CASES, model, scaling
+from hoverlib.chapters.ch9.common import CASES, LEDGER, Inputs, model, scaling
 from hoverlib.craft import heave
-from hoverlib.ledger import register
 from hoverlib.thesis import constants
-from hoverlib.thesis import parameters as P
 
 __all__ = [
     "WaveRun",
@@ -55,8 +54,8 @@ _DT = 1e-3  # model-scale sampling (s): 1 kHz keeps the 80 Hz band well below Ny
 _LEAD_S = 0.5
 
 
-@P.cache
-def wave_run(case: str) -> WaveRun:
+@functools.cache
+def wave_run(inputs: Inputs, case: str) -> WaveRun:
     """Simulate ``case`` over ``n_waves_10ft`` solid (1 - cos) 10 ft waves of height ``wave_height_cm``.
 
     The Chapter 6/7 wave input (:func:`hoverlib.craft.heave.wave_train`) at the arm
@@ -66,8 +65,8 @@ def wave_run(case: str) -> WaveRun:
     1 ms samples). The thesis prints neither the wave height nor the number of
     waves: both are parameters.
     """
-    height_ft = P.get("wave_height_cm") / 100.0 / heave.FT_M
-    n = int(P.get("n_waves_10ft"))
+    height_ft = inputs.wave_height_cm / 100.0 / heave.FT_M
+    n = inputs.n_waves_10ft
     speed = heave.ARM_SPEED_FT_S
     wavelength = constants.get("wave_length_long_ft")
     dur = _LEAD_S + n * wavelength / speed + 1.0
@@ -127,13 +126,13 @@ class Fig91:
         return ax
 
 
-@P.cache
-def fig_9_1() -> Fig91:
+@functools.cache
+def fig_9_1(inputs: Inputs) -> Fig91:
     """The spectra of Fig 9.1 for both cases, at model and full scale (rms over the passage)."""
-    sc = scaling()
+    sc = scaling(inputs)
     model_s, full_s = {}, {}
     for case in CASES:
-        t, a = wave_run(case).window()
+        t, a = wave_run(inputs, case).window()
         model_s[case] = ride.third_octave_spectrum(
             t, a, f_min_hz=_F_MODEL[0], f_max_hz=_F_MODEL[1], resolution=_BINS, label=case
         )
@@ -142,13 +141,13 @@ def fig_9_1() -> Fig91:
         full_s[case] = ride.third_octave_spectrum(
             t_full, a_full, f_min_hz=_F_MODEL[0], f_max_hz=f_hi, resolution=_BINS, label=case
         )
-    return Fig91(model_s, full_s, sc, float(P.get("exposure_h")))
+    return Fig91(model_s, full_s, sc, inputs.exposure_h)
 
 
-@P.cache
-def allowable_exposures() -> pd.DataFrame:
+@functools.cache
+def allowable_exposures(inputs: Inputs) -> pd.DataFrame:
     """Allowed exposure under the 1974 FDP boundary, off and on, for both views (bands below 1 Hz listed, not used)."""
-    fig = fig_9_1()
+    fig = fig_9_1(inputs)
     rows = []
     for view, spectra in (("model scale", fig.model), ("full scale", fig.full)):
         for case, spec in spectra.items():
@@ -167,13 +166,13 @@ def allowable_exposures() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _exposure(view: str, case: str) -> float:
-    t = allowable_exposures()
+def _exposure(inputs: Inputs, view: str, case: str) -> float:
+    t = allowable_exposures(inputs)
     res = t[(t.view == view) & (t.case == case)]["_result"].iloc[0]
     if res.below_range or res.above_range:
         raise ValueError(f"{view}, {case}: the allowed exposure is {res}, outside the 1974 range")
     return float(res.hours)
 
 
-register("ch9.fig9_1.exposure.model.off", lambda: _exposure("model scale", CASES[0]))
-register("ch9.fig9_1.exposure.model.on", lambda: _exposure("model scale", CASES[1]))
+LEDGER.register("ch9.fig9_1.exposure.model.off", lambda inputs: _exposure(inputs, "model scale", CASES[0]))
+LEDGER.register("ch9.fig9_1.exposure.model.on", lambda inputs: _exposure(inputs, "model scale", CASES[1]))

@@ -9,13 +9,16 @@ Fig 9.1 (:func:`iso1997_run_table`).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pandas as pd
 
 from hoverlib import lti, ride
 from hoverlib.chapters.ch9.common import (
     CASES,
-    _beaufort_rows,
+    Inputs,
+    beaufort_rows,
     scaling,
     sea_frequency_grid,
     sea_psd_hz,
@@ -23,7 +26,6 @@ from hoverlib.chapters.ch9.common import (
 )
 from hoverlib.chapters.ch9.iso1974 import wave_run
 from hoverlib.chapters.ch9.ride_index import design_cases
-from hoverlib.thesis import parameters as P
 
 __all__ = [
     "iso1997_sea_table",
@@ -31,8 +33,8 @@ __all__ = [
 ]
 
 
-@P.cache
-def iso1997_sea_table() -> pd.DataFrame:
+@functools.cache
+def iso1997_sea_table(inputs: Inputs) -> pd.DataFrame:
     """ISO 2631-1:1997 re-assessment per Beaufort number and design, full scale, stationary Gaussian sea.
 
     ``a_w`` (W_k), VDV over ``exposure_h`` (Gaussian, ``(3 a_w^4 T)^(1/4)``),
@@ -42,15 +44,15 @@ def iso1997_sea_table() -> pd.DataFrame:
     limits. The designs of :func:`design_cases`, the sea-driven response only
     (the Wiener and LQG designs' measurement noise is :func:`noise_table`).
     """
-    f = sea_frequency_grid()
-    dur = P.get("exposure_h") * 3600.0
+    f = sea_frequency_grid(inputs)
+    dur = inputs.exposure_h * 3600.0
     rows = []
-    for _, r in _beaufort_rows().iterrows():
+    for _, r in beaufort_rows().iterrows():
         s = sea_psd_hz(f, r.wave_height_m)
-        for label, sys in design_cases(int(r.beaufort)).items():
+        for label, sys in design_cases(inputs, int(r.beaufort)).items():
             if sys is None:
                 continue
-            psd = transmissibility(sys, f) ** 2 * s
+            psd = transmissibility(inputs, sys, f) ** 2 * s
             aw = ride.weighted_rms(f, psd, "vertical")
             awf = ride.weighted_rms(f, psd, "motion sickness")
             m = ride.msdv_stationary(awf, dur)
@@ -64,8 +66,8 @@ def iso1997_sea_table() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index(["Beaufort", "design"])
 
 
-@P.cache
-def iso1997_run_table() -> pd.DataFrame:
+@functools.cache
+def iso1997_run_table(inputs: Inputs) -> pd.DataFrame:
     """ISO 2631-1:1997 measures of the 10 ft-wave run at full scale, off and on.
 
     The full-scale acceleration record of the passage is filtered by W_k and
@@ -74,11 +76,11 @@ def iso1997_run_table() -> pd.DataFrame:
     the doses are for a craft running over such waves for ``exposure_h``
     (dose of the passage scaled by ``(T/T_run)^(1/4)`` and ``^(1/2)``).
     """
-    sc = scaling()
-    dur = P.get("exposure_h") * 3600.0
+    sc = scaling(inputs)
+    dur = inputs.exposure_h * 3600.0
     rows = []
     for case in CASES:
-        run = wave_run(case)
+        run = wave_run(inputs, case)
         t_full = run.t * sc.time
         a_full = run.a * sc.acceleration
         sel = (run.t >= run.t_on) & (run.t < run.t_off)

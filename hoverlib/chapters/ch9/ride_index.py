@@ -4,9 +4,9 @@
   its worked example (:func:`chain_example`) and the design loop of Fig 9.2 redrawn
   (:func:`draw_design_loop`).
 * **Eq 9.3 and Chapter 8's designs on the craft**: the exact Wiener optimum and the LQG
-  design of Chapter 8's problem (:mod:`hoverlib.chapters.ch8`: the plant ``design_plant()``,
-  the Table 8.1 sea filters, the constant noise ``|M|^2 = noise_power`` and the multiplier
-  ``lam_design``, all read from the Chapter 8 parameters), solved by
+  design of Chapter 8's problem (:class:`hoverlib.craft.design_problem.DesignProblem`: the
+  plant of ``plant_model``, the Table 8.1 sea filters, the constant noise
+  ``|M|^2 = noise_power`` and the multiplier ``lam_design``, all this page's inputs), solved by
   :func:`hoverlib.wiener.optimal_h` with :func:`hoverlib.wiener.controller` and by
   :func:`hoverlib.wiener.lqg_controller` with the plant Froude-scaled to full scale first,
   so that the sea the design sees is the sea the D_i integrates (:func:`ride_design`,
@@ -22,6 +22,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -30,10 +31,11 @@ import numpy as np
 import pandas as pd
 
 from hoverlib import ride, wiener
-from hoverlib.chapters import ch8
 from hoverlib.chapters.ch9.common import (
     CASES,
-    _beaufort_rows,
+    LEDGER,
+    Inputs,
+    beaufort_rows,
     closed_loop,
     cushion_average,
     full_scale_transmissibility,
@@ -44,11 +46,9 @@ from hoverlib.chapters.ch9.common import (
     sea_psd_hz,
     transmissibility,
 )
-from hoverlib.craft import sea
-from hoverlib.ledger import register
+from hoverlib.craft.design_problem import DesignProblem
 from hoverlib.ledger.diagrams import Canvas
-from hoverlib.thesis import constants
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis import constants, data
 
 __all__ = [
     "transfer_chain",
@@ -57,6 +57,7 @@ __all__ = [
     "draw_design_loop",
     "DESIGNS",
     "READINGS",
+    "design_problem",
     "design_plant_full",
     "RideDesign",
     "ride_design",
@@ -76,7 +77,7 @@ __all__ = [
 # --------------------------------------------------------------------------- Eqs 9.1-9.2, Fig 9.2
 
 
-def transfer_chain(case: str) -> ride.TransferChain:
+def transfer_chain(inputs: Inputs, case: str) -> ride.TransferChain:
     """Eq 9.2 for ``case`` at full scale: (sea to cushion) x cushion to hull x hull to floor x seat to person.
 
     * "sea to cushion": the average over the cushion length (:func:`cushion_average`),
@@ -86,9 +87,9 @@ def transfer_chain(case: str) -> ride.TransferChain:
     * "seat to person": ISO 2631-1:1997 W_k, the passenger transfer function
       relating the ride environment to comfort.
     """
-    g = ride.scale_frequency(model(case), scaling().frequency)
+    g = ride.scale_frequency(model(case), scaling(inputs).frequency)
     blocks: list[tuple[str, object]] = []
-    if P.get("cushion_averaging"):
+    if inputs.cushion_averaging:
         blocks.append(("sea to cushion (average over L)", cushion_average))
     blocks += [
         ("cushion to hull (a/h_w)", control.tf([1.0, 0.0, 0.0], [1.0]) * g),
@@ -98,29 +99,27 @@ def transfer_chain(case: str) -> ride.TransferChain:
     return ride.TransferChain(blocks)
 
 
-@P.cache
-def chain_example() -> pd.DataFrame:
+@functools.cache
+def chain_example(inputs: Inputs) -> pd.DataFrame:
     """The worked example of Eqs 9.1-9.2: ``phi_q = |G|^2 S`` at Beaufort ``beaufort_example``, its rms, and D_i.
 
     The rms of ``phi_q`` over 0.1 Hz to ``f_t_hz`` is the ride discomfort index
     of Eq 9.3 with the W_k weighting: two routes to one number.
     """
-    from hoverlib.thesis import data
-
-    b = int(P.get("beaufort_example"))
+    b = inputs.beaufort_example
     t81 = data.load_table_8_1().set_index("beaufort")
     if b not in t81.index:
         raise ValueError(f"beaufort_example = {b}: Table 8.1 covers Beaufort {t81.index.min()}-{t81.index.max()}")
     h_w = float(t81.loc[b, "wave_height_m"])
-    f = sea_frequency_grid()
+    f = sea_frequency_grid(inputs)
     s = sea_psd_hz(f, h_w)
     lo = constants.get("ride_index_lower_frequency_hz")
     rows = []
     for case in CASES:
-        chain = transfer_chain(case)
+        chain = transfer_chain(inputs, case)
         phi_q = chain.response_psd(f, s)
         rms = ride.weighted_rms(f, phi_q, "none", f_low=lo)  # the same trapezoid as Eq 9.3, unweighted
-        di = ride.ride_discomfort_index(f, full_scale_transmissibility(model(case), f), s, f_low=lo)
+        di = ride.ride_discomfort_index(f, full_scale_transmissibility(inputs, model(case), f), s, f_low=lo)
         peak = f[int(np.argmax(phi_q))]
         rows.append({"case": case, "Beaufort": b, "h_w (m)": h_w, "peak of φ_q (Hz)": peak,
                      "rms of φ_q (m/s²)": rms, "D_i, Eq 9.3 (m/s²)": di})
@@ -175,7 +174,7 @@ def draw_design_loop(ax=None, part: str = "b"):  # noqa: ANN001, ANN201 (matplot
 
 # --------------------------------------------------------------------------- the Chapter 8 designs on the craft
 
-#: The four designs of the D_i table (issue 9 §3), in column order.
+#: The four designs of the D_i table, in column order.
 DESIGNS = ("no control (Eq 7.11)", "thesis controller (Eq 7.12)", "Wiener optimum", "LQG")
 
 #: The two readings of Chapter 8's design problem (:func:`ride_design`).
@@ -184,9 +183,20 @@ READINGS = ("full scale", "Chapter 8 as posed")
 _METHODS = ("Wiener", "LQG")
 
 
-def design_plant_full() -> control.TransferFunction:
-    """Chapter 8's plant (:func:`hoverlib.chapters.ch8.design_plant`, Eq 7.11 by default) at full scale (Froude)."""
-    return ride.scale_frequency(ch8.design_plant(), scaling().frequency)
+def design_problem(inputs: Inputs, design_beaufort: int) -> DesignProblem:
+    """Chapter 8's design problem at the page's plant, noise and ``lam_design``, in the sea ``design_beaufort``.
+
+    Raises
+    ------
+    ValueError
+        If ``design_beaufort`` is not a row of Table 8.1.
+    """
+    return DesignProblem(inputs.plant_model, design_beaufort, inputs.noise_power, inputs.lam_design)
+
+
+def design_plant_full(inputs: Inputs) -> control.TransferFunction:
+    """Chapter 8's plant (``plant_model``: Eq 7.11 by default) at full scale (Froude)."""
+    return ride.scale_frequency(design_problem(inputs, inputs.beaufort).plant, scaling(inputs).frequency)
 
 
 @dataclass(frozen=True)
@@ -227,13 +237,13 @@ class RideDesign:
         return None if self.C is None else len(control.poles(self.C))
 
 
-def ride_design(method: str, design_beaufort: int, reading: str = "full scale") -> RideDesign:
+def ride_design(inputs: Inputs, method: str, design_beaufort: int, reading: str = "full scale") -> RideDesign:
     """Chapter 8's optimum for the sea of ``design_beaufort``, closed on the craft and checked for stability.
 
-    The design problem is Chapter 8's: the plant :func:`hoverlib.chapters.ch8.design_plant`,
-    the sea filter of Table 8.1 (:func:`hoverlib.craft.sea.sea_filter`), the constant noise
-    ``m = sqrt(noise_power)`` (:func:`hoverlib.chapters.ch8.noise_level`) and
-    ``lam = lam_design`` (Chapter 8's parameters). ``method`` "Wiener" is
+    The design problem is Chapter 8's (:func:`design_problem`): the plant of
+    ``plant_model``, the sea filter of Table 8.1 (:func:`hoverlib.craft.sea.sea_filter`),
+    the constant noise ``m = sqrt(noise_power)`` and ``lam = lam_design`` (this page's
+    inputs). ``method`` "Wiener" is
     :func:`hoverlib.wiener.optimal_h` and :func:`hoverlib.wiener.controller`
     (Appendix G; the controller of :func:`hoverlib.wiener.design`), "LQG" is
     :func:`hoverlib.wiener.lqg_controller` (§8.0; ``lam > 0``, as ``lam_design`` is).
@@ -254,13 +264,15 @@ def ride_design(method: str, design_beaufort: int, reading: str = "full scale") 
         raise ValueError(f"method must be one of {_METHODS}, got {method!r}")
     if reading not in READINGS:
         raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
-    return _ride_design(method, design_beaufort, reading)  # one cache key however the caller spells the arguments
+    # one cache key however the caller spells the arguments
+    return _ride_design(inputs, method, design_beaufort, reading)
 
 
-@P.cache
-def _ride_design(method: str, design_beaufort: int, reading: str) -> RideDesign:
-    plant = design_plant_full() if reading == READINGS[0] else ch8.design_plant()
-    D, m, lam = sea.sea_filter(design_beaufort), ch8.noise_level(), float(P.get("lam_design"))
+@functools.cache
+def _ride_design(inputs: Inputs, method: str, design_beaufort: int, reading: str) -> RideDesign:
+    problem = design_problem(inputs, design_beaufort)
+    plant = design_plant_full(inputs) if reading == READINGS[0] else problem.plant
+    D, m, lam = problem.sea_filter, problem.noise_level, problem.lam
     if method == "Wiener":  # wiener.design without its mean squares, which this page does not need
         H = wiener.optimal_h(plant, D, m, lam)
         try:
@@ -280,7 +292,7 @@ def _ride_design(method: str, design_beaufort: int, reading: str) -> RideDesign:
         if reading == READINGS[0]:
             noise_tf = m * control.feedback(C * plant, 1)
         else:
-            heave_tf = ride.scale_frequency(heave_tf, scaling().frequency)
+            heave_tf = ride.scale_frequency(heave_tf, scaling(inputs).frequency)
     return RideDesign(method, int(design_beaufort), reading, lam, plant, C, poles, stable, heave_tf, noise_tf)
 
 
@@ -293,7 +305,7 @@ def _feedback_poles(plant: control.TransferFunction, C: control.TransferFunction
     return np.roots(np.pad(a, (n - a.size, 0)) + np.pad(b, (n - b.size, 0)))
 
 
-def _closed(design: RideDesign, beaufort: int) -> control.TransferFunction | None:
+def _closed(inputs: Inputs, design: RideDesign, beaufort: int) -> control.TransferFunction | None:
     """``design.heave`` once the loop is checked stable in the sea of ``beaufort`` (``None`` if not usable).
 
     ``D`` enters outside the loop of Fig 8.1, so the loop is the design's for every
@@ -301,14 +313,15 @@ def _closed(design: RideDesign, beaufort: int) -> control.TransferFunction | Non
     """
     if design.C is None or not design.stable:
         return None
-    if beaufort != design.design_beaufort and not wiener.loop(
-        design.plant, sea.sea_filter(beaufort), ch8.noise_level(), design.C
-    ).stable:
+    if beaufort == design.design_beaufort:
+        return design.heave
+    sea_b = design_problem(inputs, beaufort)  # the design's plant (on its own time axis) in another sea
+    if not wiener.loop(design.plant, sea_b.sea_filter, sea_b.noise_level, design.C).stable:
         return None
     return design.heave
 
 
-def design_cases(beaufort: int) -> dict[str, control.TransferFunction | None]:
+def design_cases(inputs: Inputs, beaufort: int) -> dict[str, control.TransferFunction | None]:
     """Full-scale ``h/h_w`` of the four designs of :data:`DESIGNS` in the sea of ``beaufort``.
 
     No control and the thesis's controller are the Froude-scaled Eqs 7.11 and 7.12;
@@ -316,25 +329,27 @@ def design_cases(beaufort: int) -> dict[str, control.TransferFunction | None]:
     "full scale", :func:`ride_design`). ``None`` marks a design with no proper
     controller or an unstable loop (neither occurs at the default parameters).
     """
-    k = scaling().frequency
+    k = scaling(inputs).frequency
     return {
         DESIGNS[0]: ride.scale_frequency(open_loop(), k),
         DESIGNS[1]: ride.scale_frequency(closed_loop(), k),
-        DESIGNS[2]: _closed(ride_design("Wiener", beaufort), beaufort),
-        DESIGNS[3]: _closed(ride_design("LQG", beaufort), beaufort),
+        DESIGNS[2]: _closed(inputs, ride_design(inputs, "Wiener", beaufort), beaufort),
+        DESIGNS[3]: _closed(inputs, ride_design(inputs, "LQG", beaufort), beaufort),
     }
 
 
-def _di(sys_full: control.TransferFunction | None, f: np.ndarray, s: np.ndarray, averaged: bool | None) -> float:
+def _di(
+    inputs: Inputs, sys_full: control.TransferFunction | None, f: np.ndarray, s: np.ndarray, averaged: bool | None
+) -> float:
     if sys_full is None:
         return math.nan
-    g = transmissibility(sys_full, f, averaged)
+    g = transmissibility(inputs, sys_full, f, averaged)
     lo = constants.get("ride_index_lower_frequency_hz")
     return ride.ride_discomfort_index(f, g, s, weighting="vertical", f_low=lo)
 
 
-@P.cache
-def di_table(averaged: bool | None = None) -> pd.DataFrame:
+@functools.cache
+def di_table(inputs: Inputs, averaged: bool | None = None) -> pd.DataFrame:
     """D_i (Eq 9.3, corrected form, W_k weighting, 0.1 Hz to ``f_t_hz``) per Beaufort number and design, m/s^2 rms.
 
     Full scale: the sea of Eq 8.15 at the Table 8.1 wave height, the heave
@@ -344,13 +359,13 @@ def di_table(averaged: bool | None = None) -> pd.DataFrame:
     modelled, as in the thesis's Chapter 8). The Wiener and LQG columns are each
     sea's own design; NaN marks a design not usable (see :func:`design_cases`).
     """
-    f = sea_frequency_grid()
+    f = sea_frequency_grid(inputs)
     rows = []
-    for _, r in _beaufort_rows().iterrows():
+    for _, r in beaufort_rows().iterrows():
         s = sea_psd_hz(f, r.wave_height_m)
         row = {"Beaufort": int(r.beaufort), "h_w (m)": r.wave_height_m}
-        for label, sys in design_cases(int(r.beaufort)).items():
-            row[label] = _di(sys, f, s, averaged)
+        for label, sys in design_cases(inputs, int(r.beaufort)).items():
+            row[label] = _di(inputs, sys, f, s, averaged)
         rows.append(row)
     return pd.DataFrame(rows).set_index("Beaufort")
 
@@ -359,14 +374,14 @@ def _register_di() -> None:
     tags = (("off", DESIGNS[0]), ("on", DESIGNS[1]), ("wiener", DESIGNS[2]), ("lqg", DESIGNS[3]))
     for b in range(4, 12):
         for tag, col in tags:
-            register(f"ch9.eq9_3.D_i.b{b}.{tag}", lambda b=b, col=col: float(di_table().loc[b, col]))
+            LEDGER.register(f"ch9.eq9_3.D_i.b{b}.{tag}", lambda inputs, b=b, c=col: float(di_table(inputs).loc[b, c]))
 
 
 _register_di()
 
 
-@P.cache
-def design_stability() -> pd.DataFrame:
+@functools.cache
+def design_stability(inputs: Inputs) -> pd.DataFrame:
     """Every Chapter 8 design this page uses: controller order, stability of Fig 8.1's loop, largest Re(pole) (1/s).
 
     Rows: each sea's own design (reading "full scale"), and the design sea's
@@ -374,11 +389,11 @@ def design_stability() -> pd.DataFrame:
     The poles are the roots of the loop's characteristic polynomial (the sea
     filter's own poles, outside the loop, are left out), on the design's time axis.
     """
-    keys = [(m, b, READINGS[0]) for b in _beaufort_rows().beaufort for m in _METHODS]
-    keys += [(m, int(P.get("beaufort")), READINGS[1]) for m in _METHODS]
+    keys = [(m, b, READINGS[0]) for b in beaufort_rows().beaufort for m in _METHODS]
+    keys += [(m, inputs.beaufort, READINGS[1]) for m in _METHODS]
     rows = []
     for method, b, reading in keys:
-        d = ride_design(method, int(b), reading)
+        d = ride_design(inputs, method, int(b), reading)
         rows.append({"method": method, "design sea (Beaufort)": int(b), "reading": reading,
                      "controller order": d.order if d.order is not None else "improper",
                      "stable": d.stable,
@@ -386,8 +401,8 @@ def design_stability() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index(["reading", "design sea (Beaufort)", "method"])
 
 
-@P.cache
-def di_design_sea_table() -> pd.DataFrame:
+@functools.cache
+def di_design_sea_table(inputs: Inputs) -> pd.DataFrame:
     """D_i per Beaufort number of the design sea's controller (parameter ``beaufort``, thesis 4) used in every sea.
 
     Beside each sea's own optimum (the "Wiener optimum" column of :func:`di_table`):
@@ -396,28 +411,28 @@ def di_design_sea_table() -> pd.DataFrame:
     range of sea states", §8.1.4, here for its Beaufort 4); and the same two
     controllers in the reading "Chapter 8 as posed". m/s^2 rms, as :func:`di_table`.
     """
-    b0 = int(P.get("beaufort"))
-    own = di_table()
+    b0 = inputs.beaufort
+    own = di_table(inputs)
     designs = {
-        f"Wiener, Beaufort-{b0} design": ride_design("Wiener", b0),
-        f"LQG, Beaufort-{b0} design": ride_design("LQG", b0),
-        f"Wiener, Beaufort-{b0}, Chapter 8 as posed": ride_design("Wiener", b0, READINGS[1]),
-        f"LQG, Beaufort-{b0}, Chapter 8 as posed": ride_design("LQG", b0, READINGS[1]),
+        f"Wiener, Beaufort-{b0} design": ride_design(inputs, "Wiener", b0),
+        f"LQG, Beaufort-{b0} design": ride_design(inputs, "LQG", b0),
+        f"Wiener, Beaufort-{b0}, Chapter 8 as posed": ride_design(inputs, "Wiener", b0, READINGS[1]),
+        f"LQG, Beaufort-{b0}, Chapter 8 as posed": ride_design(inputs, "LQG", b0, READINGS[1]),
     }
-    f = sea_frequency_grid()
+    f = sea_frequency_grid(inputs)
     rows = []
-    for _, r in _beaufort_rows().iterrows():
+    for _, r in beaufort_rows().iterrows():
         b = int(r.beaufort)
         s = sea_psd_hz(f, r.wave_height_m)
         row = {"Beaufort": b, DESIGNS[0]: own.loc[b, DESIGNS[0]], DESIGNS[1]: own.loc[b, DESIGNS[1]],
                "Wiener optimum (own sea)": own.loc[b, DESIGNS[2]]}
         for label, d in designs.items():
-            row[label] = _di(_closed(d, b), f, s, None)
+            row[label] = _di(inputs, _closed(inputs, d, b), f, s, None)
         rows.append(row)
     return pd.DataFrame(rows).set_index("Beaufort")
 
 
-def noise_index(design: RideDesign, weighting: str = "vertical") -> float:
+def noise_index(inputs: Inputs, design: RideDesign, weighting: str = "vertical") -> float:
     """Weighted rms (m/s^2, W_k by default) of the heave acceleration that ``design`` makes from its measurement noise.
 
     The noise part of the loop of Fig 8.1, ``g = ... - H M n`` (Eq 8.8), that the
@@ -442,14 +457,14 @@ def noise_index(design: RideDesign, weighting: str = "vertical") -> float:
     if design.noise is None:
         raise ValueError(f"{design.method}, Beaufort {design.design_beaufort}, {design.reading}: no noise channel "
                          "(no controller, an unstable loop, or a design not at full scale)")  # fmt: skip
-    f = sea_frequency_grid()
+    f = sea_frequency_grid(inputs)
     a = (2 * np.pi * f) ** 2 * np.abs(design.noise(2j * np.pi * f))
     return ride.ride_discomfort_index(f, a, np.full_like(f, 2.0), weighting=weighting,
                                       f_low=constants.get("ride_index_lower_frequency_hz"))  # fmt: skip
 
 
-@P.cache
-def noise_table() -> pd.DataFrame:
+@functools.cache
+def noise_table(inputs: Inputs) -> pd.DataFrame:
     """Per Beaufort number: D_i of each sea's own Wiener design, its noise part (:func:`noise_index`), both combined.
 
     "combined" is ``sqrt(D_i^2 + noise^2)``: the sea and the measurement noise are
@@ -457,28 +472,29 @@ def noise_table() -> pd.DataFrame:
     weighting. The last column is the combined index of the design sea's
     controller (parameter ``beaufort``) in every sea. m/s^2 rms.
     """
-    b0 = int(P.get("beaufort"))
-    own = di_table()
-    f = sea_frequency_grid()
-    d0 = ride_design("Wiener", b0)
-    n0 = noise_index(d0)
+    b0 = inputs.beaufort
+    own = di_table(inputs)
+    f = sea_frequency_grid(inputs)
+    d0 = ride_design(inputs, "Wiener", b0)
+    n0 = noise_index(inputs, d0)
     rows = []
-    for _, r in _beaufort_rows().iterrows():
+    for _, r in beaufort_rows().iterrows():
         b = int(r.beaufort)
-        d = ride_design("Wiener", b)
-        sea_part, noise = own.loc[b, DESIGNS[2]], noise_index(d)
-        di0 = _di(_closed(d0, b), f, sea_psd_hz(f, r.wave_height_m), None)
+        d = ride_design(inputs, "Wiener", b)
+        sea_part, noise = own.loc[b, DESIGNS[2]], noise_index(inputs, d)
+        di0 = _di(inputs, _closed(inputs, d0, b), f, sea_psd_hz(f, r.wave_height_m), None)
         rows.append({"Beaufort": b, "D_i, sea (Eq 9.3)": sea_part, "noise part": noise,
-                     "combined": math.hypot(sea_part, noise), "noise part, W_f": noise_index(d, "motion sickness"),
+                     "combined": math.hypot(sea_part, noise),
+                     "noise part, W_f": noise_index(inputs, d, "motion sickness"),
                      f"combined, Beaufort-{b0} design": math.hypot(di0, n0)})
     return pd.DataFrame(rows).set_index("Beaufort")
 
 
-register("ch9.eq9_3.noise.b4.wiener", lambda: noise_index(ride_design("Wiener", 4)))
+LEDGER.register("ch9.eq9_3.noise.b4.wiener", lambda inputs: noise_index(inputs, ride_design(inputs, "Wiener", 4)))
 
 
-@P.cache
-def relative_motion_table() -> pd.DataFrame:
+@functools.cache
+def relative_motion_table(inputs: Inputs) -> pd.DataFrame:
     """What each design asks of the craft, per Beaufort number, full scale: hull-to-sea motion and control effort.
 
     One column per design of :func:`design_cases`: the rms (m) of the heave
@@ -492,21 +508,22 @@ def relative_motion_table() -> pd.DataFrame:
     input, Fig 8.1) over the rms of the sea ``D v``, both mean squares of Eq G3
     (:class:`hoverlib.wiener.Loop`), measurement noise included.
     """
-    f = sea_frequency_grid()
+    f = sea_frequency_grid(inputs)
     w = 2 * np.pi * f
-    avg = cushion_average(f) if P.get("cushion_averaging") else np.ones_like(f)
+    avg = cushion_average(f) if inputs.cushion_averaging else np.ones_like(f)
     rows = []
-    for _, r in _beaufort_rows().iterrows():
+    for _, r in beaufort_rows().iterrows():
         b = int(r.beaufort)
         s = sea_psd_hz(f, r.wave_height_m) * avg**2
         row: dict[str, object] = {"Beaufort": b, "rms h_w": math.sqrt(float(np.trapezoid(s, f)))}
-        for label, sys in design_cases(b).items():
+        for label, sys in design_cases(inputs, b).items():
             row[label] = (
                 math.nan if sys is None else math.sqrt(float(np.trapezoid(np.abs(sys(1j * w) - 1) ** 2 * s, f))))
-        d = ride_design("Wiener", b)
+        d = ride_design(inputs, "Wiener", b)
         if d.stable:
-            D = sea.sea_filter(b)
-            loop = wiener.loop(d.plant, D, ch8.noise_level(), d.C)
+            problem = design_problem(inputs, b)
+            D = problem.sea_filter
+            loop = wiener.loop(d.plant, D, problem.noise_level, d.C)
             row["u / h_w, Wiener"] = math.sqrt(loop.u_var / wiener.h2_norm2(D))
         else:
             row["u / h_w, Wiener"] = math.nan
@@ -553,18 +570,18 @@ class LambdaSweep:
         return ax
 
 
-@P.cache
-def lambda_sweep() -> LambdaSweep:
+@functools.cache
+def lambda_sweep(inputs: Inputs) -> LambdaSweep:
     """D_i and noise part of the design sea's full-scale Wiener optimum, ``lam_design`` over :data:`LAMBDA_SWEEP`."""
-    b0 = int(P.get("beaufort"))
-    f = sea_frequency_grid()
-    s = sea_psd_hz(f, float(_beaufort_rows().set_index("beaufort").loc[b0, "wave_height_m"]))
+    b0 = inputs.beaufort
+    f = sea_frequency_grid(inputs)
+    s = sea_psd_hz(f, float(beaufort_rows().set_index("beaufort").loc[b0, "wave_height_m"]))
     sea_di, noise = [], []
     for lam in LAMBDA_SWEEP:
-        with P.override(lam_design=lam):
-            d = ride_design("Wiener", b0)
-            sea_di.append(_di(_closed(d, b0), f, s, None))
-            noise.append(noise_index(d) if d.noise is not None else math.nan)
-    cases = design_cases(b0)
-    return LambdaSweep(b0, np.array(LAMBDA_SWEEP), np.array(sea_di), np.array(noise),
-                       _di(cases[DESIGNS[0]], f, s, None), _di(cases[DESIGNS[1]], f, s, None))  # fmt: skip
+        at_lam = inputs.replace(lam_design=lam)
+        d = ride_design(at_lam, "Wiener", b0)
+        sea_di.append(_di(at_lam, _closed(at_lam, d, b0), f, s, None))
+        noise.append(noise_index(at_lam, d) if d.noise is not None else math.nan)
+    cases = design_cases(inputs, b0)
+    off, on = (_di(inputs, cases[k], f, s, None) for k in DESIGNS[:2])
+    return LambdaSweep(b0, np.array(LAMBDA_SWEEP), np.array(sea_di), np.array(noise), off, on)
