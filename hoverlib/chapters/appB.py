@@ -18,23 +18,32 @@ Readings used (each stated on the Appendix B page and in the errata):
 * ``tau_C1 = v_1 tau_C``, ``tau_C2 = v_2 tau_C`` (what B11's numbers use);
 * air at ``air_temperature_c`` (default 15 degC, ISA) and 101.325 kPa: the thesis
   states neither.
+
+The page's one input, ``air_temperature_c``, is a field of :class:`Inputs`, which each
+function that depends on it takes as its first argument.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
 
 from hoverlib.craft import transmission_line as tl
 from hoverlib.craft.lumped_parameter import rise_time
-from hoverlib.ledger import register
-from hoverlib.thesis import constants, data
-from hoverlib.thesis import parameters as P
+from hoverlib.ledger import Chapter
+from hoverlib.thesis import constants, data, models
+from hoverlib.thesis.parameters import Inputs as PageInputs
 from hoverlib.thesis.rounding import half_unit, propagate, tolerance
 
 __all__ = [
+    "Inputs",
+    "LEDGER",
+    "compare",
     "COLUMNS",
     "ENTRIES",
     "air",
@@ -42,6 +51,7 @@ __all__ = [
     "rebuild_entry",
     "table_a_check",
     "row_id",
+    "model_inputs",
     "b11_model",
     "b12_model",
     "MODEL_ROWS",
@@ -50,6 +60,17 @@ __all__ = [
     "k_c_check",
     "time_lag_table",
 ]
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Appendix B page's inputs (``data/parameters.csv``, notebook ``appB_transmission_line``)."""
+
+    NOTEBOOK: ClassVar[str] = "appB_transmission_line"
+    air_temperature_c: float
+
+
+LEDGER = Chapter("appB", Inputs)
+compare = LEDGER.compare
 
 #: Table A's operating conditions as printed (cushion pressure, kPa), in printed order.
 COLUMNS = ("2.24", "1.78", "1.27", "2.55")
@@ -103,11 +124,11 @@ def row_id(entry: str, col: str) -> str:
     return f"appB.tA.{entry}.{col}"
 
 
-def air() -> dict[str, float]:
-    """``rho`` (kg/m^3), ``p_atm`` (Pa) and ``gamma`` of the air, from the parameters and constants."""
+def air(inputs: Inputs) -> dict[str, float]:
+    """``rho`` (kg/m^3), ``p_atm`` (Pa) and ``gamma`` of the air, at the page's ``air_temperature_c``."""
     p_atm = 1e3 * constants.get("p_atm_kPa")
     return {
-        "rho": tl.air_density(P.get("air_temperature_c"), p_atm),
+        "rho": tl.air_density(inputs.air_temperature_c, p_atm),
         "p_atm": p_atm,
         "gamma": constants.get("gamma"),
     }
@@ -142,9 +163,9 @@ def column(col: str) -> dict[str, tuple[float, float]]:
     return out
 
 
-def _formula(entry: str, col: str) -> tuple[Callable[..., float], list[str]]:
+def _formula(inputs: Inputs, entry: str) -> tuple[Callable[..., float], list[str]]:
     """The formula of ``entry`` and the names of its printed inputs."""
-    a = air()
+    a = air(inputs)
     g = tl.G_KGF
 
     def c_of(P_c: float) -> float:
@@ -185,14 +206,14 @@ def _formula(entry: str, col: str) -> tuple[Callable[..., float], list[str]]:
     return formulas[entry]
 
 
-@P.cache
-def rebuild_entry(entry: str, col: str) -> tuple[float, float]:
+@functools.cache
+def rebuild_entry(inputs: Inputs, entry: str, col: str) -> tuple[float, float]:
     """``(rebuilt value, rounding spread of its printed inputs)`` of Table A ``entry`` in column ``col``.
 
     ``entry`` is a key of :data:`ENTRIES` or ``"tau_S_SI"`` (``tau_S`` with the
     resistance read in Pa s/m^3, i.e. without ``g``).
     """
-    f, names = _formula(entry, col)
+    f, names = _formula(inputs, entry)
     c = column(col)
     return propagate(f, {n: c[n][0] for n in names}, {n: c[n][1] for n in names})
 
@@ -202,12 +223,12 @@ def _printed_entry(entry: str, col: str) -> str:
     return str(_printed().iloc[COLUMNS.index(col)][_CSV[base]])
 
 
-def table_a_check() -> pd.DataFrame:
+def table_a_check(inputs: Inputs) -> pd.DataFrame:
     """Every derived entry of Table A: printed, rebuilt, rounding tolerance and whether they agree."""
     rows = []
     for entry, cols in ENTRIES.items():
         for col in cols:
-            value, spread = rebuild_entry(entry, col)
+            value, spread = rebuild_entry(inputs, entry, col)
             printed = _printed_entry(entry, col)
             tol = tolerance(spread, printed)
             rows.append(
@@ -226,36 +247,36 @@ def table_a_check() -> pd.DataFrame:
 
 for _entry, _cols in ENTRIES.items():
     for _col in _cols:
-        register(row_id(_entry, _col), lambda e=_entry, c=_col: rebuild_entry(e, c)[0])
-register(row_id("tau_S_SI", MODEL_COLUMN), lambda: rebuild_entry("tau_S_SI", MODEL_COLUMN)[0])
+        LEDGER.register(row_id(_entry, _col), lambda inputs, e=_entry, c=_col: rebuild_entry(inputs, e, c)[0])
+LEDGER.register(row_id("tau_S_SI", MODEL_COLUMN), lambda inputs: rebuild_entry(inputs, "tau_S_SI", MODEL_COLUMN)[0])
 
 
 # --------------------------------------------------------------------------- B11, B12, simple
 
 
-def _model_inputs(col: str = MODEL_COLUMN) -> tuple[float, float, float, float]:
+def model_inputs(inputs: Inputs, col: str = MODEL_COLUMN) -> tuple[float, float, float, float]:
     """``(K_C, v_1, v_2, tau_C)`` of column ``col``, rebuilt from its printed resistances (B2, B3, B11)."""
     return (
-        rebuild_entry("K_C", col)[0],
-        rebuild_entry("v_1", col)[0],
-        rebuild_entry("v_2", col)[0],
+        rebuild_entry(inputs, "K_C", col)[0],
+        rebuild_entry(inputs, "v_1", col)[0],
+        rebuild_entry(inputs, "v_2", col)[0],
         column(col)["tau_C"][0],
     )
 
 
-def b11_model(col: str = MODEL_COLUMN):
+def b11_model(inputs: Inputs, col: str = MODEL_COLUMN):  # noqa: ANN201 (control.TransferFunction)
     """Eq B11 at Table A column ``col`` (``K_C (v_1 tau_C s + 1)/(v_2 tau_C s + 1)``), a ``TransferFunction``."""
-    return tl.first_order_model(*_model_inputs(col))
+    return tl.first_order_model(*model_inputs(inputs, col))
 
 
-def b12_model(col: str = MODEL_COLUMN):
+def b12_model(inputs: Inputs, col: str = MODEL_COLUMN):  # noqa: ANN201 (control.TransferFunction)
     """Eq B12 at Table A column ``col``, a ``TransferFunction``."""
-    return tl.second_order_model(*_model_inputs(col))
+    return tl.second_order_model(*model_inputs(inputs, col))
 
 
-def simple_model(col: str = MODEL_COLUMN):
+def simple_model(inputs: Inputs, col: str = MODEL_COLUMN):  # noqa: ANN201 (control.TransferFunction)
     """The simple lumped model ``K_S/(tau_S s + 1)`` of column ``col``, rebuilt ``K_S`` and ``tau_S``."""
-    return tl.simple_lumped_model(rebuild_entry("K_S", col)[0], rebuild_entry("tau_S", col)[0])
+    return tl.simple_lumped_model(rebuild_entry(inputs, "K_S", col)[0], rebuild_entry(inputs, "tau_S", col)[0])
 
 
 #: The printed numbers of B11 and B12 (1.78 kPa column): ledger id -> (formula of ``_formula``, printed).
@@ -267,13 +288,13 @@ MODEL_ROWS = {
     "appB.eq_B12.s2": ("B12_s2", "7e-6"),
 }
 for _rid, (_f, _) in MODEL_ROWS.items():
-    register(_rid, lambda f=_f: rebuild_entry(f, MODEL_COLUMN)[0])
+    LEDGER.register(_rid, lambda inputs, f=_f: rebuild_entry(inputs, f, MODEL_COLUMN)[0])
 
 
 # --------------------------------------------------------------------------- C_alpha and K_C vs Table 5.1
 
 
-@P.cache
+@functools.cache  # printed data: depends on no input
 def _slopes() -> pd.DataFrame:
     """Per nominal height of Table 5.1: least-squares slopes of ``P_f`` and ``P_c`` on ``alpha`` (kPa/deg)."""
     t = data.load_table_5_1()
@@ -312,23 +333,21 @@ def k_c_check() -> float:
     return float(np.median(s.loc[keep, "dP_c/dalpha (kgf/m²/deg)"]))
 
 
-register("appB.C_alpha.table5_1", _c_alpha_median)
-register("appB.K_C.table5_1", k_c_check)
+LEDGER.register("appB.C_alpha.table5_1", lambda inputs: _c_alpha_median())
+LEDGER.register("appB.K_C.table5_1", lambda inputs: k_c_check())
 
 
 # --------------------------------------------------------------------------- time lags vs identified
 
 
-@P.cache
-def time_lag_table() -> pd.DataFrame:
+@functools.cache
+def time_lag_table(inputs: Inputs) -> pd.DataFrame:
     """63 % rise times (s) of Appendix B's models at 1.78 kPa and of the identified ``G_alphaL G_LC`` (Eqs 7.2-7.3)."""
-    from hoverlib.thesis import models
-
     ident = rise_time(models.G_alphaL() * models.G_LC())
     rows = {
-        "simple lumped K_S/(tau_S s+1)": rise_time(simple_model()),
-        "B11 first order": rise_time(b11_model()),
-        "B12 second order": rise_time(b12_model()),
+        "simple lumped K_S/(tau_S s+1)": rise_time(simple_model(inputs)),
+        "B11 first order": rise_time(b11_model(inputs)),
+        "B12 second order": rise_time(b12_model(inputs)),
         "identified G_alphaL G_LC (Eqs 7.2-7.3)": ident,
     }
     out = pd.DataFrame({"63 % rise time (s)": rows})
@@ -336,4 +355,4 @@ def time_lag_table() -> pd.DataFrame:
     return out
 
 
-register("appB.time_lag.simple_ratio", lambda: float(time_lag_table().iloc[0, 1]))
+LEDGER.register("appB.time_lag.simple_ratio", lambda inputs: float(time_lag_table(inputs).iloc[0, 1]))
