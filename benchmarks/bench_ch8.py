@@ -1,6 +1,6 @@
 """Benchmark of Chapter 8: the sea-filter fit, the sea part of the page and the whole page.
 
-Goals (issue 7 and 8): each :func:`hoverlib.craft.sea.fit_sea_filter` call <= 0.5 s; the sea part
+Goals: each :func:`hoverlib.craft.sea.fit_sea_filter` call <= 0.5 s; the sea part
 of ``book/ch08_future_design.ipynb`` (§8.1.3 and Tables 8.1-8.2) <= 5 s; the whole page
 <= 15 s, on the 2-core machine.
 

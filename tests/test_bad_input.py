@@ -1278,17 +1278,29 @@ CASES: list[Case] = [
     # ------------------------------------------------------------------ rebuild.ch8 (Chapter 8 and Appendix G pages)
     Case(
         "rebuild.ch8.compare.unknown",
-        lambda p: ch8.compare(["ch8.nope"]),
-        r"'ch8.nope' is not a Chapter 8 ledger row",
+        lambda p: ch8.compare(["ch8.nope"], ch8.Inputs.build()),
+        r"not in the ledger: \['ch8.nope'\]",
         KeyError,
     ),
     Case("rebuild.ch8.printed_coefficients.beaufort_3", lambda p: ch8.printed_coefficients(3), r"no Beaufort 3 row"),
     Case("rebuild.ch8.range_grid.zero", lambda p: ch8.range_grid(0.0), r"omega_max must be positive and finite"),
     Case("rebuild.ch8.range_scan.criterion", lambda p: ch8.range_scan("x"), r"criterion must be one of"),
     Case("rebuild.ch8.refit_table_8_1.reading", lambda p: ch8.refit_table_8_1("x"), r"reading must be 'table'"),
-    Case("rebuild.ch8.abs_d.zero_frequency", lambda p: ch8.abs_d([0.0]), r"omega must be a non-empty array of finite"),
-    Case("rebuild.ch8.abs_d.nan", lambda p: ch8.abs_d([NAN]), r"omega must be a non-empty array of finite"),
-    Case("rebuild.ch8.abs_d_tolerance.off_table", lambda p: ch8.abs_d_tolerance(3.0), r"no row at omega = 3.0 rad/s"),
+    Case(
+        "rebuild.ch8.abs_d.zero_frequency",
+        lambda p: ch8.abs_d(ch8.Inputs.build(), [0.0]),
+        r"omega must be a non-empty array of finite",
+    ),
+    Case(
+        "rebuild.ch8.abs_d.nan",
+        lambda p: ch8.abs_d(ch8.Inputs.build(), [NAN]),
+        r"omega must be a non-empty array of finite",
+    ),
+    Case(
+        "rebuild.ch8.abs_d_tolerance.off_table",
+        lambda p: ch8.abs_d_tolerance(ch8.Inputs.build(), 3.0),
+        r"no row at omega = 3.0 rad/s",
+    ),
     Case(
         "rebuild.ch8.table_8_3_formulas.shapes",
         lambda p: ch8.table_8_3_formulas([1.0, 2.0], [1.0], 0.001),
@@ -1304,78 +1316,132 @@ CASES: list[Case] = [
         lambda p: ch8.table_8_3_formulas([1.0], [1.0], -0.001),
         r"m2 .* must be finite and non-negative",
     ),
-    Case("rebuild.ch8.fig_8_2_fit.source", lambda p: ch8.fig_8_2_fit("x"), r"source must be 'printed' or 'rebuilt'"),
-    Case("rebuild.ch8.thesis_c.negative", lambda p: ch8.thesis_c(-1.0), r"gain K must be finite and non-negative"),
-    Case("rebuild.ch8.gain_study.one_gain", lambda p: ch8.gain_study(1), r"n \(number of gains\) must be an integer"),
-    Case("rebuild.ch8.wiener_design.negative", lambda p: ch8.wiener_design(-1.0), r"lam .* non-negative"),
-    Case("rebuild.ch8.lqg_design.zero", lambda p: ch8.lqg_design(0.0), r"LQG problem is singular"),
+    Case(
+        "rebuild.ch8.fig_8_2_fit.source",
+        lambda p: ch8.fig_8_2_fit(ch8.Inputs.build(), "x"),
+        r"source must be 'printed' or 'rebuilt'",
+    ),
+    Case(
+        "rebuild.ch8.thesis_c.negative",
+        lambda p: ch8.thesis_c(ch8.Inputs.build(), -1.0),
+        r"gain K must be finite and non-negative",
+    ),
+    Case(
+        "rebuild.ch8.gain_study.one_gain",
+        lambda p: ch8.gain_study(ch8.Inputs.build(), 1),
+        r"n \(number of gains\) must be an integer",
+    ),
+    Case(
+        "rebuild.ch8.wiener_design.negative",
+        lambda p: ch8.wiener_design(ch8.Inputs.build(), -1.0),
+        r"lam .* non-negative",
+    ),
+    Case("rebuild.ch8.lqg_design.zero", lambda p: ch8.lqg_design(ch8.Inputs.build(), 0.0), r"LQG problem is singular"),
     Case(
         "rebuild.ch8.lqg_wiener_difference.none",
-        lambda p: ch8.lqg_wiener_difference(0),
+        lambda p: ch8.lqg_wiener_difference(ch8.Inputs.build(), 0),
         r"n \(number of frequencies\) must be a positive integer",
     ),
     # ------------------------------------------------------------------ rebuild.ch9 (Chapter 9 page)
     Case("rebuild.ch9.model.unknown", lambda p: ch9.model("on"), r"unknown case 'on'"),
-    Case("rebuild.ch9.wave_run.unknown", lambda p: ch9.wave_run("x"), r"unknown case 'x'"),
-    Case("rebuild.ch9.transfer_chain.unknown", lambda p: ch9.transfer_chain("x"), r"unknown case 'x'"),
+    Case("rebuild.ch9.wave_run.unknown", lambda p: ch9.wave_run(ch9.Inputs.build(), "x"), r"unknown case 'x'"),
+    Case(
+        "rebuild.ch9.transfer_chain.unknown",
+        lambda p: ch9.transfer_chain(ch9.Inputs.build(), "x"),
+        r"unknown case 'x'",
+    ),
     Case("rebuild.ch9.sea_psd_hz.zero", lambda p: ch9.sea_psd_hz([0.0], 1.0), r"f_hz must be finite and positive"),
     Case("rebuild.ch9.sea_psd_hz.zero_height", lambda p: ch9.sea_psd_hz([1.0], 0.0), r"h_w .* must be positive"),
     Case("rebuild.ch9.cushion_average.nan", lambda p: ch9.cushion_average([NAN]), r"f_hz must be finite and positive"),
     Case("rebuild.ch9.cushion_average.empty", lambda p: ch9.cushion_average([]), r"f_hz is empty"),
     Case(
         "rebuild.ch9.transmissibility.unstable",
-        lambda p: ch9.transmissibility(_UNSTABLE, [1.0]),
+        lambda p: ch9.transmissibility(ch9.Inputs.build(), _UNSTABLE, [1.0]),
         r"sys_full is not stable",
     ),
     Case(
         "rebuild.ch9.transmissibility.not_a_system",
-        lambda p: ch9.transmissibility("G", [1.0]),
+        lambda p: ch9.transmissibility(ch9.Inputs.build(), "G", [1.0]),
         r"sys_full must be a SISO control.TransferFunction",
     ),
     Case(
         "rebuild.ch9.full_scale_transmissibility.negative_frequency",
-        lambda p: ch9.full_scale_transmissibility(ch9.open_loop(), [-1.0]),
+        lambda p: ch9.full_scale_transmissibility(ch9.Inputs.build(), ch9.open_loop(), [-1.0]),
         r"f_hz must be finite and positive",
     ),
     Case("rebuild.ch9.page_table.not_a_frame", lambda p: ch9.page_table([1.0]), r"df must be a pandas DataFrame"),
-    Case("rebuild.ch9.Fig91.plot_view", lambda p: ch9.fig_9_1().plot("x"), r"view must be 'model' or 'full'"),
+    Case(
+        "rebuild.ch9.Fig91.plot_view",
+        lambda p: ch9.fig_9_1(ch9.Inputs.build()).plot("x"),
+        r"view must be 'model' or 'full'",
+    ),
     Case(
         "rebuild.ch9.draw_design_loop.part",
         lambda p: ch9.draw_design_loop(Figure().add_subplot(), "c"),
         r"part must be one of \('a', 'b'\)",
     ),
-    Case("rebuild.ch9.ride_design.method", lambda p: ch9.ride_design("H2", 4), r"method must be one of"),
+    Case(
+        "rebuild.ch9.ride_design.method",
+        lambda p: ch9.ride_design(ch9.Inputs.build(), "H2", 4),
+        r"method must be one of",
+    ),
     Case(
         "rebuild.ch9.ride_design.reading",
-        lambda p: ch9.ride_design("Wiener", 4, "half scale"),
+        lambda p: ch9.ride_design(ch9.Inputs.build(), "Wiener", 4, "half scale"),
         r"reading must be one of",
     ),
     Case(
-        "rebuild.ch9.ride_design.beaufort_12", lambda p: ch9.ride_design("Wiener", 12), r"Table 8.1's Beaufort numbers"
+        "rebuild.ch9.ride_design.beaufort_12",
+        lambda p: ch9.ride_design(ch9.Inputs.build(), "Wiener", 12),
+        r"Table 8.1's Beaufort numbers",
     ),
-    Case("rebuild.ch9.design_cases.beaufort_3", lambda p: ch9.design_cases(3), r"Table 8.1's Beaufort numbers"),
+    Case(
+        "rebuild.ch9.design_cases.beaufort_3",
+        lambda p: ch9.design_cases(ch9.Inputs.build(), 3),
+        r"Table 8.1's Beaufort numbers",
+    ),
     Case(
         "rebuild.ch9.noise_index.as_posed",
-        lambda p: ch9.noise_index(ch9.ride_design("Wiener", 4, "Chapter 8 as posed")),
+        lambda p: ch9.noise_index(
+            ch9.Inputs.build(), ch9.ride_design(ch9.Inputs.build(), "Wiener", 4, "Chapter 8 as posed")
+        ),
         r"no noise channel",
     ),
-    Case("rebuild.ch9.noise_index.not_a_design", lambda p: ch9.noise_index("d"), r"design must be a RideDesign"),
     Case(
-        "rebuild.ch9.FanCurves.pc_which", lambda p: ch9.fan_curves().pc(10.0, "x"), r"which must be 'height' or 'gap'"
+        "rebuild.ch9.noise_index.not_a_design",
+        lambda p: ch9.noise_index(ch9.Inputs.build(), "d"),
+        r"design must be a RideDesign",
     ),
-    Case("rebuild.ch9.FanCurves.pc_outside", lambda p: ch9.fan_curves().pc(25.0), r"alpha outside Table 5.1"),
-    Case("rebuild.ch9.FanCurves.pc_nan", lambda p: ch9.fan_curves().pc(NAN), r"alpha must be finite blade angles"),
+    Case(
+        "rebuild.ch9.FanCurves.pc_which",
+        lambda p: ch9.fan_curves(ch9.Inputs.build()).pc(10.0, "x"),
+        r"which must be 'height' or 'gap'",
+    ),
+    Case(
+        "rebuild.ch9.FanCurves.pc_outside",
+        lambda p: ch9.fan_curves(ch9.Inputs.build()).pc(25.0),
+        r"alpha outside Table 5.1",
+    ),
+    Case(
+        "rebuild.ch9.FanCurves.pc_nan",
+        lambda p: ch9.fan_curves(ch9.Inputs.build()).pc(NAN),
+        r"alpha must be finite blade angles",
+    ),
     Case(
         "rebuild.ch9.fan_authority.zero_step",
-        lambda p: ch9.fan_authority("height", 12.0, 0.0),
+        lambda p: ch9.fan_authority(ch9.Inputs.build(), "height", 12.0, 0.0),
         r"delta must be a positive, finite blade-angle step",
     ),
     Case(
         "rebuild.ch9.fan_authority.nan_operating_point",
-        lambda p: ch9.fan_authority("height", NAN, 5.0),
+        lambda p: ch9.fan_authority(ch9.Inputs.build(), "height", NAN, 5.0),
         r"alpha_op must be a finite blade angle",
     ),
-    Case("rebuild.ch9.operating_point_move.which", lambda p: ch9.operating_point_move("x"), r"which must be 'height'"),
+    Case(
+        "rebuild.ch9.operating_point_move.which",
+        lambda p: ch9.operating_point_move(ch9.Inputs.build(), "x"),
+        r"which must be 'height'",
+    ),
     # ------------------------------------------------------------------ whatif (a chapter with other parameters)
     Case(
         "whatif.notebook_path.misspelt",
@@ -2041,12 +2107,16 @@ CASES: list[Case] = [
     Case("rebuild.appB.column.unknown", lambda p: appB.column("1.80"), r"Table A has no column '1.80'"),
     Case(
         "rebuild.appB.rebuild_entry.unknown",
-        lambda p: appB.rebuild_entry("v_3", "1.78"),
+        lambda p: appB.rebuild_entry(appB.Inputs.build(), "v_3", "1.78"),
         r"no formula for Table A entry 'v_3'",
     ),
     Case("rebuild.appB.row_id.column", lambda p: appB.row_id("v_1", "1.80"), r"Table A has no column '1.80'"),
     Case("rebuild.appB.row_id.entry", lambda p: appB.row_id("v_3", "1.78"), r"Table A entry 'v_3' is not rebuilt"),
-    Case("rebuild.appB.b11_model.column", lambda p: appB.b11_model("9"), r"Table A has no column '9'"),
+    Case(
+        "rebuild.appB.b11_model.column",
+        lambda p: appB.b11_model(appB.Inputs.build(), "9"),
+        r"Table A has no column '9'",
+    ),
     Case("rebuild.appC.lift_at.nan", lambda p: appC.lift_at(NAN), r"alpha_deg must lie in \[0, 20\], got nan"),
     Case("rebuild.appC.lift_at.outside", lambda p: appC.lift_at(25.0), r"alpha_deg must lie in \[0, 20\], got 25"),
     Case(
@@ -2083,7 +2153,7 @@ def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
 
 #: modules with bad-input tables of their own (their issue's): not repeated here
 OWN_TABLES = {
-    "lti", "ident", "dfp", "search", "surrogate",
+    "lti", "ident", "dfp", "search", "surrogate", "design_problem",
     # the modules lti and ident were split into (core)
     "chain", "experiment", "factors", "parametrisation", "partial_fractions", "realisation", "reference",
     "start_estimate", "uncertainty",
@@ -2111,6 +2181,7 @@ LEAF_TO_ID = {
     "book.whatif": "whatif",
     "chapters.appA": "rebuild",
     "chapters.appB": "rebuild",
+    "chapters.appG": "rebuild",
     "chapters.appC": "rebuild",
     "chapters.appE": "rebuild",
     "chapters.appF": "rebuild",
@@ -2125,6 +2196,8 @@ LEAF_TO_ID = {
     "chapters.ch8.common": "rebuild",
     "chapters.ch8.design": "rebuild",
     "chapters.ch8.sea": "rebuild",
+    "chapters.ch8.sea_states": "rebuild",
+    "chapters.ch8.simulation": "rebuild",
     "chapters.ch8.table8_2": "rebuild",
     "chapters.ch8.table8_3": "rebuild",
     "chapters.ch9": "rebuild",
@@ -2135,6 +2208,7 @@ LEAF_TO_ID = {
     "chapters.ch9.ride_index": "rebuild",
     "craft.compressible_heave": "compressible_heave",
     "craft.control_system": "control_system",
+    "craft.design_problem": "design_problem",
     "craft.heave": "heave",
     "craft.heave.damping": "nonlinear_damping",
     "craft.heave.loop": "heave_loop",

@@ -13,7 +13,7 @@ import sympy as sp
 from hoverlib import ledger
 from hoverlib.book import conclusions as ch10
 from hoverlib.book import replication
-from hoverlib.chapters import appA, appB, appF, ch2, ch4
+from hoverlib.chapters import appA, appF, ch2, ch4
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import control_system as cs
 from hoverlib.craft import lumped_parameter as lp
@@ -159,7 +159,6 @@ def test_dimension_table_flags_only_a4() -> None:
         (lambda: tl.exact_response([-1.0], 1.0, 1.0, 1.0, 0.004), "omega"),
         (lambda: tl.first_order_model(1.0, 1.0, 1.0, 0.0), "tau"),
         (lambda: tl.air_density(-300.0, 1e5), "temperature"),
-        (lambda: appB.column("9.99"), "no column"),
     ],
 )
 def test_transmission_line_bad_input(call, match: str) -> None:
@@ -170,23 +169,8 @@ def test_transmission_line_bad_input(call, match: str) -> None:
 def test_first_order_model_is_the_low_frequency_limit_of_b1() -> None:
     w = np.array([1.0, 10.0])
     exact = tl.exact_response(w, 21.2, 1.27, 0.446, 0.0042)
-    approx = appB.tl.first_order_model(21.2, 1.27, 0.446, 0.0042)(1j * w)
+    approx = tl.first_order_model(21.2, 1.27, 0.446, 0.0042)(1j * w)
     np.testing.assert_allclose(exact, approx, rtol=1e-4)
-
-
-def test_table_a_tolerances_follow_the_rounding_rule() -> None:
-    chk = appB.table_a_check()
-    for rid, r in chk.iterrows():
-        assert float(LEDGER.loc[rid, "abs_tol"]) == pytest.approx(r["tolerance"]), rid
-    for rid, (f, printed) in appB.MODEL_ROWS.items():
-        _, spread = appB.rebuild_entry(f, appB.MODEL_COLUMN)
-        assert float(LEDGER.loc[rid, "abs_tol"]) == pytest.approx(rounding.tolerance(spread, printed)), rid
-
-
-def test_kgf_reading_is_what_reconciles_tau_s() -> None:
-    si, _ = appB.rebuild_entry("tau_S_SI", "1.78")
-    kgf, _ = appB.rebuild_entry("tau_S", "1.78")
-    assert kgf / si == pytest.approx(tl.G_KGF)
 
 
 # --------------------------------------------------------------------------- Appendices C, F; Chapter 2

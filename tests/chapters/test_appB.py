@@ -1,0 +1,64 @@
+"""hoverlib.chapters.appB: Table A rebuilt within the rounding rule, the kgf reading, the page's input."""
+
+from __future__ import annotations
+
+import pytest
+
+from hoverlib import ledger
+from hoverlib.chapters import appB
+from hoverlib.craft import transmission_line as tl
+from hoverlib.thesis import rounding
+
+LEDGER = ledger.load_ledger().set_index("id")
+INPUTS = appB.Inputs.build()
+
+
+def test_table_a_tolerances_follow_the_rounding_rule() -> None:
+    chk = appB.table_a_check(INPUTS)
+    for rid, r in chk.iterrows():
+        assert float(LEDGER.loc[rid, "abs_tol"]) == pytest.approx(r["tolerance"]), rid
+    for rid, (f, printed) in appB.MODEL_ROWS.items():
+        _, spread = appB.rebuild_entry(INPUTS, f, appB.MODEL_COLUMN)
+        assert float(LEDGER.loc[rid, "abs_tol"]) == pytest.approx(rounding.tolerance(spread, printed)), rid
+
+
+def test_kgf_reading_is_what_reconciles_tau_s() -> None:
+    si, _ = appB.rebuild_entry(INPUTS, "tau_S_SI", "1.78")
+    kgf, _ = appB.rebuild_entry(INPUTS, "tau_S", "1.78")
+    assert kgf / si == pytest.approx(tl.G_KGF)
+
+
+def test_the_page_rows_are_registered() -> None:
+    assert set(appB.LEDGER.registered_ids()) == set(appB.LEDGER.ids())
+    assert appB.compare(list(appB.MODEL_ROWS), INPUTS).index.tolist() == list(appB.MODEL_ROWS)
+
+
+def test_air_temperature_reaches_the_rows() -> None:
+    """Z_c = rho c A / g: the air density and the speed of sound follow the temperature, the line delay with c."""
+    warm = INPUTS.replace(air_temperature_c=35.0)
+    assert appB.air(warm)["rho"] < appB.air(INPUTS)["rho"]
+    assert appB.LEDGER.rebuild("appB.tA.tau_C.1.78", warm) != appB.LEDGER.rebuild("appB.tA.tau_C.1.78")
+    assert appB.LEDGER.rebuild("appB.tA.Z_c.1.78", warm) != appB.LEDGER.rebuild("appB.tA.Z_c.1.78")
+    # the rows read from Table 5.1 alone do not depend on it
+    assert appB.LEDGER.rebuild("appB.C_alpha.table5_1", warm) == appB.LEDGER.rebuild("appB.C_alpha.table5_1")
+
+
+def test_the_models_are_built_from_the_rebuilt_entries() -> None:
+    k, v1, v2, tau = appB.model_inputs(INPUTS)
+    assert k == appB.rebuild_entry(INPUTS, "K_C", appB.MODEL_COLUMN)[0]
+    b11 = appB.b11_model(INPUTS)
+    assert b11.num[0][0].tolist() == pytest.approx([k * v1 * tau, k])
+    assert b11.den[0][0].tolist() == pytest.approx([v2 * tau, 1.0])
+
+
+@pytest.mark.parametrize(
+    ("call", "exc", "match"),
+    [
+        (lambda: appB.column("9.99"), ValueError, r"no column"),
+        (lambda: appB.Inputs.build(air_temperature_c=80.0), ValueError, r"outside its physical range"),
+        (lambda: appB.compare(["appA.x"], INPUTS), KeyError, r"not rows of page 'appB'"),
+    ],
+)
+def test_bad_input(call, exc: type[BaseException], match: str) -> None:  # noqa: ANN001
+    with pytest.raises(exc, match=match):
+        call()
