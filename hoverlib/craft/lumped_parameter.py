@@ -21,10 +21,22 @@ so :func:`air_bulk_modulus` takes the atmospheric pressure as an argument and
 reproduces the printed (gauge) form only when it is told ``p_atm_pa=0``.
 
 All quantities are SI: Pa, m^3/s, Pa s/m^3, kg/m^4, m^3/Pa, s.
+
+Appendix A evaluated
+--------------------
+:func:`appendix_a_model` evaluates the model with the thesis's data, under the
+assumptions of this book (the thesis leaves it unevaluated): the flow path of
+Table B (``V = 0.125`` m^3, ``l = 1.43`` m, ``A = 0.087`` m^2), ``R_h`` of Eq A5 as
+the slope through the origin of ``P_f - P_c`` on ``Q`` over Table 5.1
+(:func:`table_5_1_resistance`), the operating point of Table A's 1.78 kPa column
+(:func:`operating_point`), air at a given temperature and 101.325 kPa, Eq A8 with
+absolute or gauge pressure, and a wall compliance ``beta_ef / beta_el`` (0: rigid
+walls). :func:`identified_rise_time` is the response it is compared with (§7.1.1).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -33,6 +45,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from hoverlib import lti
+from hoverlib.craft.transmission_line import air_density
+from hoverlib.thesis import constants, data, models
 
 __all__ = [
     "inertance",
@@ -44,6 +58,14 @@ __all__ = [
     "LumpedModel",
     "lumped_model",
     "wall_modulus_for",
+    "OPERATING_P_C_KPA",
+    "NEAR_KPA",
+    "ISA_TEMPERATURE_C",
+    "operating_point",
+    "table_5_1_resistance",
+    "appendix_a_model",
+    "identified_rise_time",
+    "wall_modulus_required",
 ]
 
 
@@ -279,3 +301,77 @@ def wall_modulus_for(
         raise ValueError(f"target {target:g} s needs a wall more than 1e6 times as compliant as the air")
     x = brentq(gap, lo, hi, xtol=1e-10)
     return beta_ef_pa * 10.0 ** (-x)
+
+
+# --------------------------------------------------------------------------- Appendix A evaluated
+
+#: Cushion pressure of the operating point (kPa): Table A's column used by B11/B12.
+OPERATING_P_C_KPA = 1.78
+#: Table 5.1 cells within this distance of the operating cushion pressure give the mean P_f (kPa).
+NEAR_KPA = 0.15
+#: ISA sea-level air temperature (degC): the thesis states none.
+ISA_TEMPERATURE_C = 15.0
+
+
+def operating_point() -> tuple[float, float]:
+    """``(P_f, P_c)`` in Pa: the operating cushion pressure and the mean fan pressure of nearby Table 5.1 cells."""
+    t = data.load_table_5_1()
+    near = (t["P_c_kPa"] - OPERATING_P_C_KPA).abs() <= NEAR_KPA
+    return 1e3 * float(t.loc[near, "P_f_kPa"].mean()), 1e3 * OPERATING_P_C_KPA
+
+
+def table_5_1_resistance() -> float:
+    """``R_h`` (Pa s/m^3) of Eq A5 from Table 5.1: slope through the origin of ``P_f - P_c`` on ``Q``."""
+    t = data.load_table_5_1()
+    return flow_resistance(1e3 * (t["P_f_kPa"] - t["P_c_kPa"]), t["Q_m3_s"])
+
+
+def _flow_path(air_temperature_c: float) -> dict[str, float]:
+    """Table B's flow path, ``R_h`` of Table 5.1 and the air's density at ``air_temperature_c``."""
+    tb = data.load_table_b().iloc[0]
+    rho = air_density(air_temperature_c, 1e3 * constants.get("p_atm_kPa"))
+    return {"r_h": table_5_1_resistance(), "rho": rho, "length_m": float(tb["L_m"]), "area_m2": float(tb["A_m2"]),
+            "volume_m3": float(tb["V_m3"])}  # fmt: skip
+
+
+def _air_modulus(reading: str) -> float:
+    """The air's bulk modulus of Eq A8 at the operating point, with absolute or (as printed) gauge pressure."""
+    if reading not in ("absolute", "gauge"):
+        raise ValueError(f"reading must be 'absolute' or 'gauge', got {reading!r}")
+    p_f, p_c = operating_point()
+    p_atm = 1e3 * constants.get("p_atm_kPa")
+    return air_bulk_modulus(p_f, p_c, gamma=constants.get("gamma"), p_atm_pa=p_atm if reading == "absolute" else 0.0)
+
+
+@functools.cache
+def appendix_a_model(reading: str = "absolute", *, air_temperature_c: float, wall_compliance_ratio: float
+                     ) -> LumpedModel:  # fmt: skip
+    """The Eq A1 model with Table B's flow path; ``reading`` of Eq A8: ``"absolute"`` or ``"gauge"`` (as printed).
+
+    Air at ``air_temperature_c`` (degC) and 101.325 kPa; the wall compliance is
+    ``beta_ef / beta_el = wall_compliance_ratio`` (0: rigid walls, the fastest the model can be).
+
+    Raises
+    ------
+    ValueError
+        for another ``reading``, a negative or non-finite ``wall_compliance_ratio``, or an
+        air temperature below absolute zero.
+    """
+    beta_ef = _air_modulus(reading)
+    if not (math.isfinite(wall_compliance_ratio) and wall_compliance_ratio >= 0):
+        raise ValueError(f"wall_compliance_ratio must be finite and >= 0, got {wall_compliance_ratio!r}")
+    beta_el = math.inf if wall_compliance_ratio == 0 else beta_ef / wall_compliance_ratio
+    return lumped_model(**_flow_path(air_temperature_c), beta_ef_pa=beta_ef, beta_el_pa=beta_el)
+
+
+@functools.cache
+def identified_rise_time() -> float:
+    """63.2 % rise time (s) of the identified ``P_c / alpha = G_alphaL G_LC``, Eqs 7.2-7.3 as printed."""
+    return rise_time(models.G_alphaL() * models.G_LC())
+
+
+@functools.cache
+def wall_modulus_required(*, air_temperature_c: float) -> float:
+    """Wall bulk modulus ``beta_el`` (Pa) that makes the absolute-pressure model as slow as the identified response."""
+    return wall_modulus_for(identified_rise_time(), **_flow_path(air_temperature_c),
+                            beta_ef_pa=_air_modulus("absolute"))  # fmt: skip

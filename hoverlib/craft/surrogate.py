@@ -390,9 +390,7 @@ def surrogate_waves_10ft(
     makers = {
         "third_order": heave.third_order_heave,
         "flat_plate": heave.flat_plate_heave,
-        "closed_loop": lambda: heave.closed_loop(
-            heave.flat_plate_heave(heave.QUADRATIC_7_12), gain=0.0, lag_pole=heave.LAG_7_12, lag_in_loop=False
-        ),
+        "closed_loop": heave.series_lag_7_12,
     }
     if model not in makers:
         raise ValueError(f"model must be one of {sorted(makers)}, got {model!r}")

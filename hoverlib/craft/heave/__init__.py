@@ -1,6 +1,6 @@
 """The heave of Chapter 7 and Appendices C and F, in one import: models, the loop of Fig 7.10, damping, waves.
 
-This package gathers the public names of four modules, one idea each, so that
+This package gathers the public names of five modules, one idea each, so that
 ``from hoverlib.craft import heave`` gives the whole Chapter 7 heave analysis:
 
 :mod:`hoverlib.craft.heave.models`
@@ -13,6 +13,10 @@ This package gathers the public names of four modules, one idea each, so that
     the loop of Fig 7.10, the book's one loop builder (:func:`closed_loop`), its loop
     transfer function (:func:`loop_transfer`, whose root locus is Fig 7.12), its
     closed-loop poles and the gain nearest Eq 7.12's poles (:func:`nearest_gain`);
+:mod:`hoverlib.craft.heave.nearest_loop`
+    that loop around the flat plate fitted to Eq 7.12: every structure searched
+    (:func:`structure_search`), the nearest (:func:`nearest_structure`), the lag at its
+    pole (:func:`acceleration_at_lag`), the pair placed (:func:`pair_only`);
 :mod:`hoverlib.craft.heave.damping`
     the direction-dependent damping of Eqs 7.6-7.8 (:func:`nonlinear_heave`) and the
     loss of hover height it causes over waves (:func:`height_loss`,
@@ -34,11 +38,12 @@ seconds, frequencies in rad/s.
 
 from __future__ import annotations
 
-from hoverlib.craft.heave import damping, loop, models, waves
+from hoverlib.craft.heave import damping, loop, models, nearest_loop, waves
 from hoverlib.craft.heave.damping import *  # noqa: F403
 from hoverlib.craft.heave.loop import *  # noqa: F403
 from hoverlib.craft.heave.models import *  # noqa: F403
+from hoverlib.craft.heave.nearest_loop import *  # noqa: F403
 from hoverlib.craft.heave.waves import *  # noqa: F403
 
-#: every public name of the four modules (each module's own ``__all__``)
-__all__ = [*models.__all__, *loop.__all__, *damping.__all__, *waves.__all__]
+#: every public name of the five modules (each module's own ``__all__``)
+__all__ = [*models.__all__, *loop.__all__, *nearest_loop.__all__, *damping.__all__, *waves.__all__]

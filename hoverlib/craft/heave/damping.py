@@ -32,9 +32,11 @@ from scipy.integrate import solve_ivp
 from hoverlib.craft.heave.loop import check_lag_pole, check_loop_gain, closed_loop, closed_loop_poles
 from hoverlib.craft.heave.models import flat_plate_plant, wave_acceleration
 from hoverlib.craft.heave.waves import sinusoidal_ground
+from hoverlib.thesis import models
 
 __all__ = [
     "damping_factor",
+    "damping_pair",
     "NonlinearRelease",
     "nonlinear_heave",
     "HeightLoss",
@@ -57,6 +59,25 @@ def damping_factor(zeta: float, wn: float) -> float:
     if not (np.isfinite(zeta) and zeta >= 0):
         raise ValueError(f"zeta must be finite and non-negative, got {zeta!r}")
     return 2.0 * zeta * wn
+
+
+def damping_pair(ratio: float, c_mean: float | None = None) -> tuple[float, float]:
+    """``(C_rise, C_drop)`` of Eqs 7.7-7.8 with ``C_rise / C_drop = ratio`` and mean ``c_mean``.
+
+    ``c_mean`` defaults to Eq 7.11's ``2 zeta w_n`` = 10.92 1/s; §7.1.2 finds the ratio
+    "almost twice" (Fig 7.5).
+
+    Raises
+    ------
+    ValueError
+        if ``ratio`` is below 1 or not finite, or ``c_mean`` is not positive and finite.
+    """
+    if not (np.isfinite(ratio) and ratio >= 1):
+        raise ValueError(f"C_rise / C_drop must be at least 1, got {ratio!r}")
+    c = float(models.C_7_11[1]) if c_mean is None else float(c_mean)
+    if not (np.isfinite(c) and c > 0):
+        raise ValueError(f"the mean damping factor c_mean must be positive and finite (1/s), got {c_mean!r}")
+    return 2 * c * ratio / (ratio + 1), 2 * c / (ratio + 1)
 
 
 def _check_damping(wn: float, c_rise: float, c_drop: float) -> None:

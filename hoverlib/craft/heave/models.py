@@ -34,6 +34,7 @@ from __future__ import annotations
 import control
 import numpy as np
 
+from hoverlib.craft.heave.loop import closed_loop
 from hoverlib.thesis import models
 
 __all__ = [
@@ -42,14 +43,22 @@ __all__ = [
     "flat_plate_heave",
     "flat_plate_plant",
     "wave_acceleration",
+    "series_lag_7_12",
     "LAG_7_12",
     "QUADRATIC_7_12",
+    "WN_7_11",
+    "DAMPING_7_12",
+    "WN_7_12",
 ]
 
 #: Eq 7.12, ``C(s) = (s + 10.0)(s^2 + 14s + 380)`` (:data:`hoverlib.thesis.models.C_7_12`): the
 #: actuation-lag pole ``p`` (rad/s) and the flat-plate quadratic ``s^2 + b_1 s + b_0``.
 LAG_7_12 = 10.0
 QUADRATIC_7_12 = np.polydiv(models.C_7_12, [1.0, LAG_7_12])[0]
+#: Natural frequency of the printed Eq 7.11, ``sqrt(676)`` = 26 rad/s.
+WN_7_11 = float(np.sqrt(models.C_7_11[2]))
+#: Mean damping factor (1/s) and natural frequency (rad/s) of Eq 7.12's pair, ``s^2 + 14 s + 380``.
+DAMPING_7_12, WN_7_12 = float(QUADRATIC_7_12[1]), float(np.sqrt(QUADRATIC_7_12[2]))
 
 
 def heave_numerator(char_poly: np.ndarray | list[float]) -> np.ndarray:
@@ -153,3 +162,13 @@ def wave_acceleration(char_poly: np.ndarray | list[float] | None = None) -> cont
     :func:`hoverlib.craft.heave.loop.closed_loop`).
     """
     return flat_plate_heave(char_poly)
+
+
+def series_lag_7_12() -> control.TransferFunction:
+    """Eq 7.12 read as a series lag times the flat plate, ``10/(s+10) (14 s + 380)/(s^2 + 14 s + 380)``.
+
+    :func:`hoverlib.craft.heave.loop.closed_loop` at gain 0 with the lag :data:`LAG_7_12`
+    outside the loop, around ``flat_plate_heave(QUADRATIC_7_12)``: the model the Chapter 7
+    surrogate of Fig 7.11 simulates, in which the wave passes through the actuation lag.
+    """
+    return closed_loop(flat_plate_heave(QUADRATIC_7_12), gain=0.0, lag_pole=LAG_7_12, lag_in_loop=False)
