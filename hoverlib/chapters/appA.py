@@ -1,4 +1,4 @@
-"""Ledger rebuilds of Appendix A: the lumped inner-loop model evaluated, and §7.1.1's "10 times".
+"""The Appendix A page (lumped parameter model): the lumped inner-loop model evaluated.
 
 The thesis leaves Appendix A unevaluated because the wall bulk modulus
 ``beta_el`` of Eq A7 "is not solved". It can be evaluated under these
@@ -21,110 +21,67 @@ assumptions, each a choice of this book:
 6. Air at ``air_temperature_c`` (15 degC, ISA) and 101.325 kPa.
 7. **Time constant** = the 63.2 % rise time of the step response, for the
    model and for the identified ``P_c/alpha = G_alphaL G_LC`` (Eqs 7.2-7.3) alike.
+
+The evaluation is craft (:func:`hoverlib.craft.lumped_parameter.appendix_a_model`), which the
+Chapter 7 page also uses for §7.1.1's "10 times" (its rows ``ch7.fig7_4.tau_ratio_appA*``,
+at rigid walls and ISA air). Assumptions 1 and 6 are the page's inputs (``wall_compliance_ratio``,
+``air_temperature_c``: the fields of :class:`Inputs`), which the functions that depend on them
+take as their first argument.
 """
 
 from __future__ import annotations
 
-import math
+from dataclasses import dataclass
+from typing import ClassVar
 
 import pandas as pd
 
 from hoverlib.craft import lumped_parameter as lp
-from hoverlib.craft import transmission_line as tl
-from hoverlib.ledger import register
-from hoverlib.thesis import constants, data, models
-from hoverlib.thesis import parameters as P
+from hoverlib.ledger import Chapter
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
-__all__ = [
-    "OPERATING_P_C_KPA",
-    "NEAR_KPA",
-    "operating_point",
-    "r_h",
-    "model",
-    "identified_rise_time",
-    "beta_el_required",
-    "readings_table",
-    "dimension_table",
-]
-
-#: Cushion pressure of the operating point (kPa): Table A's column used by B11/B12.
-OPERATING_P_C_KPA = 1.78
-#: Table 5.1 cells within this distance of the operating cushion pressure give the mean P_f (kPa).
-NEAR_KPA = 0.15
+__all__ = ["Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table"]
 
 
-def operating_point() -> tuple[float, float]:
-    """``(P_f, P_c)`` in Pa: the operating cushion pressure and the mean fan pressure of nearby Table 5.1 cells."""
-    t = data.load_table_5_1()
-    near = (t["P_c_kPa"] - OPERATING_P_C_KPA).abs() <= NEAR_KPA
-    return 1e3 * float(t.loc[near, "P_f_kPa"].mean()), 1e3 * OPERATING_P_C_KPA
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Appendix A page's inputs (``data/parameters.csv``, notebook ``appA_lumped_parameter``)."""
+
+    NOTEBOOK: ClassVar[str] = "appA_lumped_parameter"
+    air_temperature_c: float
+    wall_compliance_ratio: float
 
 
-def r_h() -> float:
-    """``R_h`` (Pa s/m^3) of Eq A5 from Table 5.1: slope through the origin of ``P_f - P_c`` on ``Q``."""
-    t = data.load_table_5_1()
-    return lp.flow_resistance(1e3 * (t["P_f_kPa"] - t["P_c_kPa"]), t["Q_m3_s"])
+LEDGER = Chapter("appA", Inputs)
+compare = LEDGER.compare
 
 
-def _air() -> tuple[float, float, float]:
-    p_atm = 1e3 * constants.get("p_atm_kPa")
-    return tl.air_density(P.get("air_temperature_c"), p_atm), p_atm, constants.get("gamma")
-
-
-@P.cache
-def model(reading: str = "absolute") -> lp.LumpedModel:
+def model(inputs: Inputs, reading: str = "absolute") -> lp.LumpedModel:
     """The Eq A1 model with Table B's flow path; ``reading`` of Eq A8: ``"absolute"`` or ``"gauge"`` (as printed).
 
-    The wall compliance is ``beta_ef / beta_el = wall_compliance_ratio`` (0: rigid walls).
+    Air at ``air_temperature_c``; the wall compliance is ``beta_ef / beta_el = wall_compliance_ratio``
+    (0: rigid walls). :func:`hoverlib.craft.lumped_parameter.appendix_a_model`.
+
+    Raises
+    ------
+    ValueError
+        for another ``reading``.
     """
-    if reading not in ("absolute", "gauge"):
-        raise ValueError(f"reading must be 'absolute' or 'gauge', got {reading!r}")
-    rho, p_atm, gamma = _air()
-    p_f, p_c = operating_point()
-    beta_ef = lp.air_bulk_modulus(p_f, p_c, gamma=gamma, p_atm_pa=p_atm if reading == "absolute" else 0.0)
-    ratio = P.get("wall_compliance_ratio")
-    beta_el = math.inf if ratio == 0 else beta_ef / ratio
-    tb = data.load_table_b().iloc[0]
-    return lp.lumped_model(
-        r_h=r_h(),
-        rho=rho,
-        length_m=float(tb["L_m"]),
-        area_m2=float(tb["A_m2"]),
-        volume_m3=float(tb["V_m3"]),
-        beta_ef_pa=beta_ef,
-        beta_el_pa=beta_el,
-    )
+    return lp.appendix_a_model(reading, air_temperature_c=inputs.air_temperature_c,
+                               wall_compliance_ratio=inputs.wall_compliance_ratio)  # fmt: skip
 
 
-@P.cache
-def identified_rise_time() -> float:
-    """63.2 % rise time (s) of the identified ``P_c / alpha = G_alphaL G_LC``, Eqs 7.2-7.3 as printed."""
-    return lp.rise_time(models.G_alphaL() * models.G_LC())
-
-
-@P.cache
-def beta_el_required() -> float:
+def beta_el_required(inputs: Inputs) -> float:
     """Wall bulk modulus ``beta_el`` (Pa) that makes the absolute-pressure model as slow as the identified response."""
-    rho, p_atm, gamma = _air()
-    p_f, p_c = operating_point()
-    tb = data.load_table_b().iloc[0]
-    return lp.wall_modulus_for(
-        identified_rise_time(),
-        r_h=r_h(),
-        rho=rho,
-        length_m=float(tb["L_m"]),
-        area_m2=float(tb["A_m2"]),
-        volume_m3=float(tb["V_m3"]),
-        beta_ef_pa=lp.air_bulk_modulus(p_f, p_c, gamma=gamma, p_atm_pa=p_atm),
-    )
+    return lp.wall_modulus_required(air_temperature_c=inputs.air_temperature_c)
 
 
-def readings_table() -> pd.DataFrame:
+def readings_table(inputs: Inputs) -> pd.DataFrame:
     """The model under both readings of Eq A8: coefficients, natural frequency, damping, time constants."""
-    ident = identified_rise_time()
+    ident = lp.identified_rise_time()
     rows = {}
     for reading in ("absolute", "gauge"):
-        m = model(reading)
+        m = model(inputs, reading)
         rows[f"Eq A8 with {reading} pressure"] = {
             "C_h (m³/Pa)": m.C_h,
             "ω_n (rad/s)": m.wn,
@@ -174,14 +131,12 @@ def dimension_table() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("Eq")
 
 
-register("appA.R_h", r_h)
-register("appA.L_h", lambda: model().L_h)
-register("appA.C_h", lambda: model().C_h)
-register("appA.wn", lambda: model().wn)
-register("appA.zeta", lambda: model().zeta)
-register("appA.tau", lambda: model().rise_time)
-register("appA.tau_gauge", lambda: model("gauge").rise_time)
-register("appA.tau_identified", identified_rise_time)
-register("appA.beta_el_required", beta_el_required)
-register("ch7.fig7_4.tau_ratio_appA", lambda: identified_rise_time() / model().rise_time)
-register("ch7.fig7_4.tau_ratio_appA_gauge", lambda: identified_rise_time() / model("gauge").rise_time)
+LEDGER.register("appA.R_h", lambda inputs: lp.table_5_1_resistance())
+LEDGER.register("appA.L_h", lambda inputs: model(inputs).L_h)
+LEDGER.register("appA.C_h", lambda inputs: model(inputs).C_h)
+LEDGER.register("appA.wn", lambda inputs: model(inputs).wn)
+LEDGER.register("appA.zeta", lambda inputs: model(inputs).zeta)
+LEDGER.register("appA.tau", lambda inputs: model(inputs).rise_time)
+LEDGER.register("appA.tau_gauge", lambda inputs: model(inputs, "gauge").rise_time)
+LEDGER.register("appA.tau_identified", lambda inputs: lp.identified_rise_time())
+LEDGER.register("appA.beta_el_required", beta_el_required)

@@ -1,4 +1,4 @@
-"""Ledger rebuilds of Appendix C: the wave factors of C17/C20 and the static heave stiffness check.
+"""The Appendix C page (heave motion): the wave factors of C17/C20 and the static heave stiffness check.
 
 The symbolic derivation itself is :func:`hoverlib.craft.compressible_heave.derive` (no
 ledger numbers: Appendix C prints none); its misprints are errata entries.
@@ -8,26 +8,43 @@ of lift against nominal height in Table 5.1 (the heave characteristic of Fig
 5.8a), least squares over the twelve heights at the blade angle
 ``static_blade_angle_deg`` (default 12 deg, the mean over the 10 ft waves,
 §6.1.2; the lift is interpolated linearly between the printed 10 and 15 deg),
-with the craft mass ``craft_mass_kg`` (69.4 kg, §4.1.1): ``omega = (k/m)^1/2``.
+with the craft mass ``craft_mass_kg`` (69.4 kg, §4.1.1): ``omega = (k/m)^1/2``. The blade
+angle and the mass are the page's inputs (the fields of :class:`Inputs`), which the
+functions that depend on them take as their first argument.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
 from scipy.stats import linregress
 
 from hoverlib.craft import compressible_heave as chv
-from hoverlib.ledger import register
+from hoverlib.craft.heave.waves import FT_M
+from hoverlib.ledger import Chapter
 from hoverlib.thesis import constants, data
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
-__all__ = ["FT_M", "wave_factor_table", "lift_at", "static_stiffness", "static_wn", "static_table", "local_static_wn"]
+__all__ = ["Inputs", "LEDGER", "compare", "wave_factor_table", "lift_at", "static_stiffness", "static_wn",
+           "static_table", "local_static_wn"]  # fmt: skip
 
-#: one foot in metres
-FT_M = 0.3048
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Appendix C page's inputs (``data/parameters.csv``, notebook ``appC_heave_motion``)."""
+
+    NOTEBOOK: ClassVar[str] = "appC_heave_motion"
+    static_blade_angle_deg: float
+    craft_mass_kg: float
+
+
+LEDGER = Chapter("appC", Inputs)
+compare = LEDGER.compare
 
 
 def wave_factor_table() -> pd.DataFrame:
@@ -53,10 +70,10 @@ def _factor(name: str, which: int) -> float:
     return c[0] / (2 * (length + width)) if which == 1 else c[1] / (length * width)
 
 
-register("appC.C_hw1_ratio.10ft", lambda: _factor("wave_length_long_ft", 1))
-register("appC.C_hw2_ratio.10ft", lambda: _factor("wave_length_long_ft", 2))
-register("appC.C_hw1_ratio.3_3ft", lambda: _factor("wave_length_short_ft", 1))
-register("appC.C_hw2_ratio.3_3ft", lambda: _factor("wave_length_short_ft", 2))
+LEDGER.register("appC.C_hw1_ratio.10ft", lambda inputs: _factor("wave_length_long_ft", 1))
+LEDGER.register("appC.C_hw2_ratio.10ft", lambda inputs: _factor("wave_length_long_ft", 2))
+LEDGER.register("appC.C_hw1_ratio.3_3ft", lambda inputs: _factor("wave_length_short_ft", 1))
+LEDGER.register("appC.C_hw2_ratio.3_3ft", lambda inputs: _factor("wave_length_short_ft", 2))
 
 
 def lift_at(alpha_deg: float) -> pd.DataFrame:
@@ -70,25 +87,25 @@ def lift_at(alpha_deg: float) -> pd.DataFrame:
     return pd.DataFrame({"h_n_cm": piv.index.to_numpy(), "L_kN": lift})
 
 
-@P.cache
-def static_stiffness() -> tuple[float, float]:
-    """``(k, standard error)`` (N/m): minus the least-squares slope of lift on ``h_n`` at the parameter angle."""
-    d = lift_at(P.get("static_blade_angle_deg"))
+@functools.cache
+def static_stiffness(inputs: Inputs) -> tuple[float, float]:
+    """``(k, standard error)`` (N/m): minus the least-squares slope of lift on ``h_n`` at ``static_blade_angle_deg``."""
+    d = lift_at(inputs.static_blade_angle_deg)
     r = linregress(d["h_n_cm"] / 100, 1e3 * d["L_kN"])
     return -float(r.slope), float(r.stderr)
 
 
-def static_wn() -> tuple[float, float]:
-    """``(omega, standard error)`` (rad/s) of ``(k/m)^1/2`` with the parameter mass."""
-    k, sk = static_stiffness()
-    w = math.sqrt(k / P.get("craft_mass_kg"))
+def static_wn(inputs: Inputs) -> tuple[float, float]:
+    """``(omega, standard error)`` (rad/s) of ``(k/m)^1/2`` with the mass ``craft_mass_kg``."""
+    k, sk = static_stiffness(inputs)
+    w = math.sqrt(k / inputs.craft_mass_kg)
     return w, 0.5 * w * sk / k
 
 
-def static_table() -> pd.DataFrame:
+def static_table(inputs: Inputs) -> pd.DataFrame:
     """Local and global static stiffness and natural frequency at every printed blade angle."""
     t = data.load_table_5_1()
-    m = P.get("craft_mass_kg")
+    m = inputs.craft_mass_kg
     rows = {}
     for a, g in t.groupby("alpha_deg"):
         g = g.sort_values("h_n_cm")
@@ -101,17 +118,17 @@ def static_table() -> pd.DataFrame:
     return pd.DataFrame(rows).T
 
 
-def local_static_wn() -> pd.DataFrame:
+def local_static_wn(inputs: Inputs) -> pd.DataFrame:
     """Local ``(k/m)^1/2`` (rad/s) at every printed blade angle (columns) and height ``h_n`` (rows).
 
     ``k = -dL/dh`` from Table 5.1's lift by central differences in ``h_n`` (one-sided at
-    the ends, :func:`numpy.gradient`), with the parameter mass; ``nan`` where the lift
+    the ends, :func:`numpy.gradient`), with the mass ``craft_mass_kg``; ``nan`` where the lift
     does not fall with height (``k <= 0``), which a frequency cannot describe.
     """
     t = data.load_table_5_1()
     piv = t.pivot(index="h_n_cm", columns="alpha_deg", values="L_kN").sort_index()
     h = piv.index.to_numpy(dtype=float) / 100
-    m = P.get("craft_mass_kg")
+    m = inputs.craft_mass_kg
     out = {}
     for a in piv.columns:
         k = -np.gradient(1e3 * piv[a].to_numpy(dtype=float), h)
@@ -119,5 +136,5 @@ def local_static_wn() -> pd.DataFrame:
     return pd.DataFrame(out, index=pd.Index(piv.index, name="h_n (cm)"))
 
 
-register("appC.static_stiffness", lambda: static_stiffness()[0])
-register("appC.static_wn", lambda: static_wn()[0])
+LEDGER.register("appC.static_stiffness", lambda inputs: static_stiffness(inputs)[0])
+LEDGER.register("appC.static_wn", lambda inputs: static_wn(inputs)[0])

@@ -1,16 +1,19 @@
-"""Rebuilds of Appendix E: the Powell procedure against SciPy's Powell, and a Monte Carlo of the searches.
+"""The Appendix E page (Powell's method): the Powell procedure against SciPy's Powell, a Monte Carlo of the searches.
 
 Appendix E prints a procedure and no numbers, so nothing here is a ledger row. The
 studies run on test functions and on **surrogate** identifications (seeded); their
 evaluation counts are chaotic quantities (they change with a platform's last bits),
 so the Appendix E page shows them in cells excluded from nbval and
-``tests/test_rebuild_appE.py`` checks them within a factor.
+``tests/chapters/test_appE.py`` checks them within a factor. The page's Monte Carlo
+(:func:`page_monte_carlo`) takes its seed and budget from :class:`Inputs`.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, ClassVar
 
 import control
 import numpy as np
@@ -22,11 +25,14 @@ from hoverlib.ident import fit_tf
 from hoverlib.ident.experiment import random_binary_input
 from hoverlib.ident.parametrisation import Parametrisation
 from hoverlib.ident.search import minimize_powell_thesis
+from hoverlib.ledger import Chapter
 from hoverlib.lti.factors import pole_error, siso_coefficients
 from hoverlib.thesis import models
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
+    "Inputs",
+    "LEDGER",
     "perturbed_start",
     "monte_carlo",
     "monte_carlo_summary",
@@ -34,6 +40,19 @@ __all__ = [
     "powell_test_scaling",
     "powell_comparison",
 ]
+
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Appendix E page's inputs (``data/parameters.csv``, notebook ``appE_powell``)."""
+
+    NOTEBOOK: ClassVar[str] = "appE_powell"
+    monte_carlo_seed: int
+    monte_carlo_budget: int
+
+
+#: The page's ledger rows: none (Appendix E prints a procedure and no numbers).
+LEDGER = Chapter("appE", Inputs)
 
 
 def perturbed_start(sys: control.TransferFunction, scale: float, rng: object) -> control.TransferFunction:
@@ -322,15 +341,15 @@ def monte_carlo_summary(mc: pd.DataFrame, budget: int) -> pd.DataFrame:
     return pd.DataFrame(rows).T
 
 
-@P.cache
-def page_monte_carlo() -> pd.DataFrame:
+@functools.cache
+def page_monte_carlo(inputs: Inputs) -> pd.DataFrame:
     """The Monte Carlo of the Appendix E page: Eq 7.1 (250 samples at 4 ms) and the flat plate (500 samples),
     1 % and 5 % noise, four starts, Powell, DFP and least squares, seed ``monte_carlo_seed``, Powell and DFP
     limited to ``monte_carlo_budget`` evaluations."""
     g_a = models.G_alpha() / float(np.real(control.dcgain(models.G_alpha())))
     flat = control.tf([676.0], models.C_7_11)
     systems = {"Eq 7.1": (g_a, 1, 6, np.arange(250) * 0.004), "flat plate": (flat, 0, 2, np.arange(500) * 0.004)}
-    budget = int(P.get("monte_carlo_budget"))
+    budget = int(inputs.monte_carlo_budget)
     return monte_carlo(systems, noise_levels=(0.01, 0.05), n_starts=4, methods=("powell", "dfp", "least_squares"),
-                       rng=int(P.get("monte_carlo_seed")), samples_per_level=5,
+                       rng=int(inputs.monte_carlo_seed), samples_per_level=5,
                        options={"powell": {"maxfev": budget}, "dfp": {"maxfev": budget}})  # fmt: skip

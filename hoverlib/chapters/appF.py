@@ -1,4 +1,4 @@
-"""Ledger rebuilds of Appendix F / Eq 7.9: Eq 7.10's characteristic equation mapped onto C_B, R, G.
+"""The Appendix F page (modified heave): Eq 7.10's characteristic equation mapped onto C_B, R, G (Eq 7.9).
 
 Eq 7.9 is F.1 multiplied through by ``C_B A_e / m``; its denominator is
 ``s^3 - C_B R s^2 + (C_B A_e^2/m) s + C_B A_e G/m`` (with the ``A_e^2`` that F.1
@@ -8,64 +8,82 @@ with ``A_e`` and ``m`` from the thesis gives ``C_B``, ``R`` and ``G``
 (:func:`hoverlib.craft.compressible_heave.physical_parameters`); ``C_B = gamma (P_c + P_A)
 / V_c`` then gives the cushion volume the identification implies. The readings:
 
-* ``A_e``: the measured cushion area 1.039 m^2 (§4.1.2, parameter
-  ``effective_area_m2``) or the lift/pressure slope of Table 5.1 (Chapter 5);
-* ``m``: ``craft_mass_kg``, the 69.4 kg total of §4.1.1;
+* ``A_e``: the measured cushion area 1.039 m^2 (§4.1.2, input
+  ``effective_area_m2``) or the lift/pressure slope of Table 5.1 (§5.1.4,
+  :func:`hoverlib.craft.static.pooled_effective_area`);
+* ``m``: the input ``craft_mass_kg``, the 69.4 kg total of §4.1.1;
 * the operating cushion pressure 1.78 kPa (Table A's column; ``P_c << P_A``, so
   it hardly matters).
 
 The geometric cushion volume for comparison is ``A_e`` times the 8.89 cm from the
 hull bottom to the wall at ``h_n = 0`` (§5.1.3), and that plus the 0.125 m^3 of
-plenum box and loop (Table B) that communicate with the cushion.
+plenum box and loop (Table B) that communicate with the cushion. The inputs are the
+fields of :class:`Inputs`, which the functions that depend on them take as their first argument.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+from dataclasses import dataclass
+from typing import ClassVar
 
 import pandas as pd
 
 from hoverlib.craft import compressible_heave as chv
-from hoverlib.ledger import register
+from hoverlib.craft import static
+from hoverlib.ledger import Chapter
 from hoverlib.thesis import constants, data, models
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
-__all__ = ["P_C_PA", "parameters_7_10", "volumes", "leakage_parameter", "readings_table"]
+__all__ = ["Inputs", "LEDGER", "compare", "P_C_PA", "parameters_7_10", "volumes", "leakage_parameter",
+           "readings_table"]  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Appendix F page's inputs (``data/parameters.csv``, notebook ``appF_modified_heave``)."""
+
+    NOTEBOOK: ClassVar[str] = "appF_modified_heave"
+    craft_mass_kg: float
+    effective_area_m2: float
+
+
+LEDGER = Chapter("appF", Inputs)
+compare = LEDGER.compare
 
 #: Operating cushion pressure (Pa): Table A's 1.78 kPa column, as in Appendix A.
 P_C_PA = 1780.0
 
 
-def _area(reading: str) -> float:
+def _area(inputs: Inputs, reading: str) -> float:
     if reading == "measured":
-        return P.get("effective_area_m2")
+        return inputs.effective_area_m2
     if reading == "lift slope":
-        from hoverlib.chapters import ch5
-
-        return ch5.area_effective_pooled()
+        return static.pooled_effective_area().area_m2
     raise ValueError(f"reading must be 'measured' or 'lift slope', got {reading!r}")
 
 
-@P.cache
-def parameters_7_10(reading: str = "measured", form: str = "F.1") -> chv.PhysicalParameters:
-    """``C_B, R, G`` from Eq 7.10 with ``A_e`` of ``reading`` and the parameter mass."""
-    return chv.physical_parameters(models.C_7_10, _area(reading), P.get("craft_mass_kg"), form=form)
+@functools.cache
+def parameters_7_10(inputs: Inputs, reading: str = "measured", form: str = "F.1") -> chv.PhysicalParameters:
+    """``C_B, R, G`` from Eq 7.10 with ``A_e`` of ``reading`` and the mass ``craft_mass_kg``."""
+    return chv.physical_parameters(models.C_7_10, _area(inputs, reading), inputs.craft_mass_kg, form=form)
 
 
 def _p_atm() -> float:
     return 1e3 * constants.get("p_atm_kPa")
 
 
-@P.cache
-def volumes() -> dict[str, float]:
+@functools.cache
+def volumes(inputs: Inputs) -> dict[str, float]:
     """Cushion volumes (m^3): inferred from Eq 7.10 (three readings) and geometric."""
     gamma = constants.get("gamma")
     inferred = {
-        f"Eq 7.10, A_e {r}, {f}": chv.cushion_volume(parameters_7_10(r, f).C_B, P_C_PA, _p_atm(), gamma)
+        f"Eq 7.10, A_e {r}, {f}": chv.cushion_volume(parameters_7_10(inputs, r, f).C_B, P_C_PA, _p_atm(), gamma)
         for r, f in (("measured", "F.1"), ("lift slope", "F.1"), ("measured", "7.9"))
     }
     depth = constants.get("h_n_zero_cm") / 100
-    cushion = P.get("effective_area_m2") * depth
+    cushion = inputs.effective_area_m2 * depth
     loop = float(data.load_table_b()["V_m3"].iloc[0])
     return {
         **inferred,
@@ -81,12 +99,12 @@ def leakage_parameter() -> float:
     return constants.get("C_DO") * v_o * perimeter
 
 
-def readings_table() -> pd.DataFrame:
+def readings_table(inputs: Inputs) -> pd.DataFrame:
     """``C_B``, ``R``, ``G`` and the implied ``V_c`` for each reading of ``A_e`` and of Eq 7.9's ``s`` term."""
     rows = {}
     gamma = constants.get("gamma")
     for r, f in (("measured", "F.1"), ("lift slope", "F.1"), ("measured", "7.9")):
-        p = parameters_7_10(r, f)
+        p = parameters_7_10(inputs, r, f)
         rows[f"A_e {r} ({p.area_m2:.3f} m²), {f} form"] = {
             "C_B (kPa/m³)": p.C_B / 1e3,
             "R (m³/s per kPa)": 1e3 * p.R,
@@ -104,12 +122,14 @@ _VOL_IDS = {
     "appF.V_c.geometric_plus_loop": "geometric + plenum and loop (Table B)",
 }
 for _rid, _k in _VOL_IDS.items():
-    register(_rid, lambda k=_k: volumes()[k])
-register("appF.eq7_10.C_B", lambda: parameters_7_10().C_B)
-register("appF.eq7_10.R", lambda: parameters_7_10().R)
-register("appF.eq7_10.G", lambda: parameters_7_10().G)
-register("appF.G_orifice", leakage_parameter)
-register(
+    LEDGER.register(_rid, lambda inputs, k=_k: volumes(inputs)[k])
+LEDGER.register("appF.eq7_10.C_B", lambda inputs: parameters_7_10(inputs).C_B)
+LEDGER.register("appF.eq7_10.R", lambda inputs: parameters_7_10(inputs).R)
+LEDGER.register("appF.eq7_10.G", lambda inputs: parameters_7_10(inputs).G)
+LEDGER.register("appF.G_orifice", lambda inputs: leakage_parameter())
+LEDGER.register(
     "appF.C_B.adiabatic_cushion_only",
-    lambda: chv.adiabatic_stiffness(volumes()["geometric: A_e x 8.89 cm"], P_C_PA, _p_atm(), constants.get("gamma")),
+    lambda inputs: chv.adiabatic_stiffness(
+        volumes(inputs)["geometric: A_e x 8.89 cm"], P_C_PA, _p_atm(), constants.get("gamma")
+    ),
 )

@@ -1,4 +1,4 @@
-"""Ledger rebuilds of Chapter 2: the rigid-skirt gain of §2.4 and the Froude-scaling claim of §2.3.1.
+"""The Chapter 2 page (control philosophy): the rigid-skirt gain of §2.4, the Froude-scaling claim of §2.3.1.
 
 Also the chapter's block diagrams as python-control interconnections of the
 identified blocks (:func:`inner_loop`, :func:`craft_cushion`, :func:`system`):
@@ -9,9 +9,18 @@ rigid-skirt gain (or, ``flexible=True``, times the second-order skirt dynamics o
 §7.1.6), ``G_hc`` the cushion pressure per wave height of the compressible model
 (Eq 7.9 with Eq 7.10, ``P_c = (m/A_e) h''``). The loop gains are parameters:
 the thesis prints none.
+
+Every input a reader may change (the loop gains ``inner_loop_gain`` and
+``acceleration_gain``, the cushion area ``effective_area_m2``: the parameters of
+``ch02_control_philosophy`` in ``data/parameters.csv``) is a field of
+:class:`Inputs`, which the functions that depend on it take as their first argument.
 """
 
 from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import ClassVar
 
 import control
 import numpy as np
@@ -19,13 +28,20 @@ import pandas as pd
 
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import control_system as cs
+from hoverlib.craft import static
 from hoverlib.craft import surrogate as S
-from hoverlib.ledger import register
+from hoverlib.ledger import Chapter
 from hoverlib.thesis import constants, data, models
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
+    "Inputs",
+    "LEDGER",
+    "compare",
     "AREAS",
+    "MASSES",
+    "G_CH_IDS",
+    "areas",
     "rigid_skirt_table",
     "static_gains",
     "blocks",
@@ -38,51 +54,62 @@ __all__ = [
 ]
 
 
-def _area_lift_slope() -> float:
-    from hoverlib.chapters import ch5
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 2 page's inputs (``data/parameters.csv``, notebook ``ch02_control_philosophy``)."""
 
-    return ch5.area_effective_pooled()
-
-
-#: The two readings of A_e the thesis allows: the measured cushion area (§4.1.2) and the
-#: lift/pressure slope of Table 5.1 (§5.1.4, rebuilt in Chapter 5).
-AREAS = {"measured 1.039 m²": lambda: constants.get("cushion_area_m2"), "lift slope (Table 5.1)": _area_lift_slope}
-
-
-def rigid_skirt_table() -> pd.DataFrame:
-    """``G_ch = A_e/(M_H + M_S)`` (m²/kg) for each reading of ``A_e`` and of ``M_H + M_S`` (§2.4).
-
-    ``M_S`` is not printed: ``M_H + M_S`` is at most the 69.4 kg total (which also holds
-    the mounting tube and fan hub) and at least the 28.8 kg bare hull (``M_S = 0``).
-    """
-    masses = {
-        "total 69.4 kg (M_S = 40.6 kg incl. tube, hub)": constants.get("mass_total_kg"),
-        "bare hull 28.8 kg (M_S = 0, upper bound)": constants.get("mass_hull_kg"),
-    }
-    rows = {}
-    for mk, m in masses.items():
-        rows[mk] = {ak: cs.rigid_skirt_gain(a(), m) for ak, a in AREAS.items()}
-    return pd.DataFrame(rows).T
+    NOTEBOOK: ClassVar[str] = "ch02_control_philosophy"
+    inner_loop_gain: float
+    acceleration_gain: float
+    effective_area_m2: float
 
 
-_G_CH_IDS = {
-    "ch2.G_ch.rigid.total.measured_area": ("total", "measured 1.039 m²"),
-    "ch2.G_ch.rigid.total.lift_slope_area": ("total", "lift slope (Table 5.1)"),
-    "ch2.G_ch.rigid.hull.measured_area": ("hull", "measured 1.039 m²"),
-    "ch2.G_ch.rigid.hull.lift_slope_area": ("hull", "lift slope (Table 5.1)"),
+LEDGER = Chapter("ch2", Inputs)
+compare = LEDGER.compare
+
+#: The two readings of A_e the thesis allows: the measured cushion area (§4.1.2, the
+#: ``effective_area_m2`` input) and the lift/pressure slope of Table 5.1 (§5.1.4, rebuilt in Chapter 5).
+AREAS = ("measured 1.039 m²", "lift slope (Table 5.1)")
+
+#: The two readings of ``M_H + M_S`` (§2.4): ``M_S`` is not printed, so the sum is at most the
+#: 69.4 kg total (which also holds the mounting tube and fan hub) and at least the 28.8 kg bare hull.
+MASSES = {
+    "total": ("total 69.4 kg (M_S = 40.6 kg incl. tube, hub)", "mass_total_kg"),
+    "hull": ("bare hull 28.8 kg (M_S = 0, upper bound)", "mass_hull_kg"),
 }
-for _rid, (_m, _a) in _G_CH_IDS.items():
-    register(
-        _rid,
-        lambda m=_m, a=_a: cs.rigid_skirt_gain(
-            AREAS[a](), constants.get("mass_total_kg" if m == "total" else "mass_hull_kg")
-        ),
+
+#: The rigid-skirt rows: ``id: (mass reading of MASSES, area reading of AREAS)``.
+G_CH_IDS = {
+    "ch2.G_ch.rigid.total.measured_area": ("total", AREAS[0]),
+    "ch2.G_ch.rigid.total.lift_slope_area": ("total", AREAS[1]),
+    "ch2.G_ch.rigid.hull.measured_area": ("hull", AREAS[0]),
+    "ch2.G_ch.rigid.hull.lift_slope_area": ("hull", AREAS[1]),
+}
+
+
+def areas(inputs: Inputs) -> dict[str, float]:
+    """``A_e`` (m^2) under each reading of :data:`AREAS`: the ``effective_area_m2`` input and the Table 5.1 slope."""
+    return {AREAS[0]: inputs.effective_area_m2, AREAS[1]: static.pooled_effective_area().area_m2}
+
+
+def rigid_skirt_table(inputs: Inputs) -> pd.DataFrame:
+    """``G_ch = A_e/(M_H + M_S)`` (m²/kg) for each reading of ``A_e`` (:func:`areas`) and of ``M_H + M_S`` (§2.4)."""
+    a = areas(inputs)
+    return pd.DataFrame(
+        {label: {ak: cs.rigid_skirt_gain(av, constants.get(mass)) for ak, av in a.items()}
+         for label, mass in MASSES.values()}  # fmt: skip
+    ).T
+
+
+for _rid, (_m, _a) in G_CH_IDS.items():
+    LEDGER.register(
+        _rid, lambda inputs, m=_m, a=_a: cs.rigid_skirt_gain(areas(inputs)[a], constants.get(MASSES[m][1]))
     )
-register("ch2.froude.C_B_error_exponent", lambda: float(chv.froude_exponents()["error"]))
-register("ch2.froude.C_B_required_exponent", lambda: float(chv.froude_exponents()["required"]))
+LEDGER.register("ch2.froude.C_B_error_exponent", lambda inputs: float(chv.froude_exponents()["error"]))
+LEDGER.register("ch2.froude.C_B_required_exponent", lambda inputs: float(chv.froude_exponents()["required"]))
 
 
-@P.cache
+@functools.cache  # printed data: depends on no parameter
 def static_gains() -> dict[str, float]:
     """Median Table 5.1 slopes ``dP_L/dalpha`` and ``dP_c/dalpha`` (kPa/deg) over the heights in Table A's range."""
     t = data.load_table_5_1()
@@ -96,10 +123,13 @@ def static_gains() -> dict[str, float]:
     return {"dP_L/dalpha": float(np.median(a[:, 0])), "dP_c/dalpha": float(np.median(a[:, 1]))}
 
 
-def blocks(flexible: bool = False) -> dict[str, control.TransferFunction]:
-    """The identified blocks with physical static gains (deg, kPa, m/s^2, m); see the module docstring."""
+def blocks(inputs: Inputs, flexible: bool = False) -> dict[str, control.TransferFunction]:
+    """The identified blocks with physical static gains (deg, kPa, m/s^2, m); see the module docstring.
+
+    ``A_e`` is the ``effective_area_m2`` input; the mass the 69.4 kg total (§4.1.1).
+    """
     k = static_gains()
-    area, mass = constants.get("cushion_area_m2"), constants.get("mass_total_kg")
+    area, mass = inputs.effective_area_m2, constants.get("mass_total_kg")
     g_ch = control.tf([1e3 * cs.rigid_skirt_gain(area, mass)], [1.0])  # (m/s^2) per kPa
     if flexible:
         g_ch = g_ch * models.G_ch(constants.get("craft_cushion_wn_rad_s"), constants.get("craft_cushion_zeta"))
@@ -114,24 +144,24 @@ def blocks(flexible: bool = False) -> dict[str, control.TransferFunction]:
     }
 
 
-def inner_loop(k_p: float | None = None):
-    """Fig 2.3 closed with pressure gain ``k_p`` (deg/kPa; default the ``inner_loop_gain`` parameter)."""
-    b = blocks()
-    k_p = P.get("inner_loop_gain") if k_p is None else k_p
+def inner_loop(inputs: Inputs, k_p: float | None = None):
+    """Fig 2.3 closed with pressure gain ``k_p`` (deg/kPa; default the ``inner_loop_gain`` input)."""
+    b = blocks(inputs)
+    k_p = inputs.inner_loop_gain if k_p is None else k_p
     return cs.inner_loop(b["G_alpha"], b["G_alphaL"], b["G_LC"], k_p=k_p)
 
 
-def craft_cushion(flexible: bool = False):
+def craft_cushion(inputs: Inputs, flexible: bool = False):
     """Fig 2.5 with the rigid (default) or flexible skirt."""
-    b = blocks(flexible)
+    b = blocks(inputs, flexible)
     return cs.craft_cushion(b["G_ch"], b["G_hc"])
 
 
-def system(k_p: float | None = None, k_a: float | None = None, flexible: bool = False):
-    """Fig 2.6 with the parameters ``inner_loop_gain`` and ``acceleration_gain`` (or the given gains)."""
-    b = blocks(flexible)
-    k_p = P.get("inner_loop_gain") if k_p is None else k_p
-    k_a = P.get("acceleration_gain") if k_a is None else k_a
+def system(inputs: Inputs, k_p: float | None = None, k_a: float | None = None, flexible: bool = False):
+    """Fig 2.6 with the inputs ``inner_loop_gain`` and ``acceleration_gain`` (or the given gains)."""
+    b = blocks(inputs, flexible)
+    k_p = inputs.inner_loop_gain if k_p is None else k_p
+    k_a = inputs.acceleration_gain if k_a is None else k_a
     return cs.heave_control_system(b["G_alpha"], b["G_alphaL"], b["G_LC"], b["G_ch"], b["G_hc"], k_p=k_p, k_a=k_a)
 
 

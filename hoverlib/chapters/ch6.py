@@ -9,38 +9,44 @@
   *rebuilt only*, at three heights.
 * §6.1.2 (Figs 6.3-6.4): "up to 40 % rms" attenuation of the heave acceleration over
   the 10 ft waves. The open loop is Eq 7.11 (:func:`hoverlib.craft.heave.wave_acceleration`);
-  the closed loop is read three ways (Chapter 7's Fig 7.12 analysis,
-  :mod:`hoverlib.chapters.ch7.loop`): the acceleration loop nearest Eq 7.12, the loop
-  that puts Eq 7.12's pair exactly (its real pole then far from 10), and Eq 7.12's own
-  poles with the series-lag numerator the Chapter 7 surrogate uses. The arm speed is not
+  the closed loop is read three ways (the loops of Fig 7.10 fitted to Eq 7.12 that Chapter 7
+  draws in Fig 7.12, :mod:`hoverlib.craft.heave.nearest_loop`): the acceleration loop nearest
+  Eq 7.12, the loop that puts Eq 7.12's pair exactly (its real pole then far from 10), and
+  Eq 7.12's own poles with the series-lag numerator the Chapter 7 surrogate uses. The arm speed is not
   printed, so the reduction is a curve over speed (:func:`hoverlib.craft.heave.rms_reduction`).
-  Fig 6.3's traces are simulated from the same models (:func:`wave_responses`): no noise,
-  no surrogate identification, the printed models driven by the run.
+  Fig 6.3's traces are simulated from the same models (:func:`wave_responses`, drawn by
+  :meth:`WaveRuns.plot`): no noise, no surrogate identification, the printed models driven by the run.
 * §6.1.3 (Eqs 6.3-6.5): the aerodynamic drag ``D_aero = W C_DC (S_F/A_e) K`` with
   ``K = (rho g / 2) Fr^2 / (P_c / L)``, and what the measured 22.4 % reduction implies.
 
-Inputs through :mod:`hoverlib.thesis.parameters` (``alpha_open_deg``, ``alpha_closed_deg``,
+Every input a reader may change (``alpha_open_deg``, ``alpha_closed_deg``,
 ``arm_speed_ft_s``, ``arm_speed_min_ft_s``, ``arm_speed_max_ft_s``, ``n_waves``,
-``wavelength_ft``, ``drag_reduction_pct``); results cached with
-:func:`hoverlib.thesis.parameters.cache`.
+``wavelength_ft``, ``lag_pole_rad_s``, ``c_rise_over_c_drop``, ``drag_reduction_pct``: the
+parameters of ``ch06_system_performance`` in ``data/parameters.csv``) is a field of
+:class:`Inputs`, which the functions that depend on it take as their first argument;
+results are cached on it.
 """
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+from typing import ClassVar
 
 import control
 import numpy as np
 import pandas as pd
 
-from hoverlib.chapters.ch7 import loop as ch7_loop
+from hoverlib import lti
 from hoverlib.craft import heave, static
-from hoverlib.ledger import rebuilds, register
+from hoverlib.ledger import Chapter
 from hoverlib.thesis import constants, data
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
-    "NOTEBOOK",
+    "Inputs",
+    "LEDGER",
+    "compare",
     "pc_map",
     "HeightLossCurve",
     "height_loss_curve",
@@ -52,21 +58,41 @@ __all__ = [
     "reduction_curves",
     "reduction_table",
     "height_loss_ratio",
+    "reduction_at_arm",
     "wave_responses",
-    "plot_wave_responses",
+    "WaveRuns",
+    "wave_runs",
     "aero_drag",
     "pc_ratio_for_drag_reduction",
     "drag_reduction_at_equilibrium",
 ]
 
-#: The notebook whose ``parameters`` cell sets this module's inputs.
-NOTEBOOK = "ch06_system_performance"
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 6 page's inputs (``data/parameters.csv``, notebook ``ch06_system_performance``)."""
+
+    NOTEBOOK: ClassVar[str] = "ch06_system_performance"
+    lag_pole_rad_s: float
+    c_rise_over_c_drop: float
+    arm_speed_ft_s: float
+    wavelength_ft: float
+    alpha_open_deg: float
+    alpha_closed_deg: float
+    arm_speed_min_ft_s: float
+    arm_speed_max_ft_s: float
+    n_waves: int
+    drag_reduction_pct: float
+
+
+LEDGER = Chapter("ch6", Inputs)
+compare = LEDGER.compare
 
 
 # --------------------------------------------------------------------------- §6.1.1: h_L = h_E - h_B
 
 
-@P.cache
+@functools.cache  # printed data: depends on no parameter
 def pc_map() -> static.PcMap:
     """``P_c = f(alpha, h_n)``, Eq 6.1: the piecewise-linear interpolant of Table 5.1."""
     return static.PcMap(data.load_table_5_1())
@@ -141,11 +167,11 @@ class HeightLossCurve:
         return axes
 
 
-@P.cache
-def height_loss_curve() -> HeightLossCurve:
+@functools.cache
+def height_loss_curve(inputs: Inputs) -> HeightLossCurve:
     """``h_L`` of Eq 6.2 for ``h_E`` on a 0.25 cm grid over Table 5.1's heights, where it is defined."""
     m = pc_map()
-    a_open, a_closed = P.get("alpha_open_deg"), P.get("alpha_closed_deg")
+    a_open, a_closed = inputs.alpha_open_deg, inputs.alpha_closed_deg
     rows, undefined = [], []
     for h_e in np.arange(m.h_n[0], m.h_n[-1] + 1e-9, 0.25):
         p_ce = float(m(a_open, h_e))
@@ -159,15 +185,15 @@ def height_loss_curve() -> HeightLossCurve:
     return HeightLossCurve(pd.DataFrame(rows), a_open, a_closed, h_min)
 
 
-def h_loss_mm(h_e_cm: float) -> float:
+def h_loss_mm(inputs: Inputs, h_e_cm: float) -> float:
     """``h_L`` (mm) of Eq 6.2 at the equilibrium height ``h_e_cm``."""
     m = pc_map()
-    p_ce = float(m(P.get("alpha_open_deg"), h_e_cm))
-    return 10.0 * (h_e_cm - m.height_for(P.get("alpha_closed_deg"), p_ce))
+    p_ce = float(m(inputs.alpha_open_deg, h_e_cm))
+    return 10.0 * (h_e_cm - m.height_for(inputs.alpha_closed_deg, p_ce))
 
 
 for _h in (2, 4, 6):
-    register(f"ch6.eq6_2.h_L.hE+{_h}", lambda _h=_h: h_loss_mm(float(_h)))
+    LEDGER.register(f"ch6.eq6_2.h_L.hE+{_h}", lambda inputs, _h=_h: h_loss_mm(inputs, float(_h)))
 
 
 # --------------------------------------------------------------------------- §6.1.2: the 40 %
@@ -185,20 +211,21 @@ def open_loop() -> control.TransferFunction:
     return heave.wave_acceleration()
 
 
-def closed_loop_reading(name: str) -> control.TransferFunction:
+def closed_loop_reading(inputs: Inputs, name: str) -> control.TransferFunction:
     """Heave acceleration per unit wave acceleration with the loop closed, reading ``name`` of :data:`READINGS`.
 
     ``"nearest"`` and ``"pair"`` close :func:`hoverlib.craft.heave.closed_loop` around the flat
     plate with the wave as the disturbance (gain and lag of
-    :func:`hoverlib.chapters.ch7.loop.nearest` / :func:`~hoverlib.chapters.ch7.loop.pair_only`);
-    ``"series"`` is ``10/(s+10) (14 s + 380)/(s^2 + 14 s + 380)``, in which the wave passes
-    through the actuation lag.
+    :func:`hoverlib.craft.heave.nearest_structure` / :func:`~hoverlib.craft.heave.pair_only`
+    from the lag pole ``lag_pole_rad_s``); ``"series"`` is
+    :func:`hoverlib.craft.heave.series_lag_7_12`, ``10/(s+10) (14 s + 380)/(s^2 + 14 s + 380)``,
+    in which the wave passes through the actuation lag.
     """
     if name == "series":
-        q = heave.flat_plate_heave(heave.QUADRATIC_7_12)
-        return heave.closed_loop(q, gain=0.0, lag_pole=heave.LAG_7_12, lag_in_loop=False)
+        return heave.series_lag_7_12()
     if name in ("nearest", "pair"):
-        r = ch7_loop.nearest() if name == "nearest" else ch7_loop.pair_only()
+        p = inputs.lag_pole_rad_s
+        r = heave.nearest_structure(p) if name == "nearest" else heave.pair_only(p)
         return heave.closed_loop(
             heave.flat_plate_plant(), gain=r.gain, lag_pole=r.lag_pole, disturbance=heave.wave_acceleration()
         )
@@ -218,6 +245,7 @@ class ReductionCurves:
     steady: dict[str, np.ndarray]
     n_waves: int
     wavelength_ft: float
+    arm_speed_ft_s: float
 
     def band(self, name: str, level: float = 0.40, steady: bool = False) -> tuple[float, float]:
         """Lowest and highest arm speed of the grid at which reading ``name`` reaches ``level``.
@@ -251,32 +279,32 @@ class ReductionCurves:
                     markevery=(2, 4), lw=1, label="  endless waves")  # fmt: skip
         ax.axhline(100 * level, color="k", lw=0.8)
         ax.axhline(0, color="0.6", lw=0.8)
-        ax.axvline(P.get("arm_speed_ft_s"), color="0.6", lw=0.8, ls=":")
+        ax.axvline(self.arm_speed_ft_s, color="0.6", lw=0.8, ls=":")
         ax.set(xlabel=f"arm speed over {self.wavelength_ft:g} ft waves (ft/s)",
                ylabel="rms heave-acceleration reduction (%)", xlim=(self.speeds[0], self.speeds[-1]))  # fmt: skip
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3)
         return ax
 
 
-@P.cache
-def reduction_curves() -> ReductionCurves:
+@functools.cache
+def reduction_curves(inputs: Inputs) -> ReductionCurves:
     """:class:`ReductionCurves` on 76 speeds from ``arm_speed_min_ft_s`` to ``arm_speed_max_ft_s``."""
-    v = np.linspace(P.get("arm_speed_min_ft_s"), P.get("arm_speed_max_ft_s"), 76)
-    lam, n = P.get("wavelength_ft"), P.get("n_waves")
+    v = np.linspace(inputs.arm_speed_min_ft_s, inputs.arm_speed_max_ft_s, 76)
+    lam, n = inputs.wavelength_ft, inputs.n_waves
     ol = open_loop()
     w = 2 * np.pi * v / lam
     run, steady = {}, {}
     for name in READINGS:
-        cl = closed_loop_reading(name)
+        cl = closed_loop_reading(inputs, name)
         run[name] = heave.rms_reduction(cl, ol, v, wavelength_ft=lam, n_waves=n)
         steady[name] = 1.0 - np.abs(cl(1j * w)) / np.abs(ol(1j * w))
-    return ReductionCurves(v, run, steady, n, lam)
+    return ReductionCurves(v, run, steady, n, lam, inputs.arm_speed_ft_s)
 
 
-def reduction_table() -> pd.DataFrame:
+def reduction_table(inputs: Inputs) -> pd.DataFrame:
     """Per reading: the reduction at ``arm_speed_ft_s``, the largest, and where 40 % is reached (page table)."""
-    rc = reduction_curves()
-    v0 = P.get("arm_speed_ft_s")
+    rc = reduction_curves(inputs)
+    v0 = inputs.arm_speed_ft_s
 
     def band(name: str, steady: bool) -> str:
         lo, hi = rc.band(name, steady=steady)
@@ -287,7 +315,7 @@ def reduction_table() -> pd.DataFrame:
         rows.append(
             {
                 "closed loop": desc,
-                f"reduction at {v0:g} ft/s (%)": f"{_reduction_at_arm(name):.0f}",
+                f"reduction at {v0:g} ft/s (%)": f"{reduction_at_arm(inputs, name):.0f}",
                 "largest (%)": f"{100 * np.max(rc.run[name]):.0f}",
                 "40 % reached (ft/s), run": band(name, False),
                 "40 % reached (ft/s), endless waves": band(name, True),
@@ -296,27 +324,29 @@ def reduction_table() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("closed loop")
 
 
-@P.cache
-def height_loss_ratio() -> dict[str, np.ndarray]:
+@functools.cache
+def height_loss_ratio(inputs: Inputs) -> dict[str, np.ndarray]:
     """Mean height loss with the loop closed over that with it open, on the speeds of :func:`reduction_curves`.
 
     First-harmonic estimate (:func:`hoverlib.craft.heave.height_loss_harmonic`, within about 1 %
-    of the exact integration, see :mod:`hoverlib.chapters.ch7.loop`) with
-    ``C_rise / C_drop = c_rise_over_c_drop`` about Eq 7.11's mean damping, for the two
-    physical loops (``"nearest"``, ``"pair"``); the series reading is not a loop.
+    of the exact integration, which the Chapter 7 page checks) with
+    ``C_rise / C_drop = c_rise_over_c_drop`` about Eq 7.11's mean damping
+    (:func:`hoverlib.craft.heave.damping_pair`), for the two physical loops (``"nearest"``,
+    ``"pair"``); the series reading is not a loop.
     """
-    v = reduction_curves().speeds
-    w = 2 * np.pi * v / P.get("wavelength_ft")
-    cr, cd = ch7_loop.damping_pair(P.get("c_rise_over_c_drop"))
-    wn = ch7_loop.WN_7_11
+    v = reduction_curves(inputs).speeds
+    w = 2 * np.pi * v / inputs.wavelength_ft
+    cr, cd = heave.damping_pair(inputs.c_rise_over_c_drop)
+    wn = heave.WN_7_11
     base = heave.height_loss_harmonic(w, wn=wn, c_rise=cr, c_drop=cd)
     out = {}
-    for name, r in (("nearest", ch7_loop.nearest()), ("pair", ch7_loop.pair_only())):
+    p = inputs.lag_pole_rad_s
+    for name, r in (("nearest", heave.nearest_structure(p)), ("pair", heave.pair_only(p))):
         out[name] = heave.height_loss_harmonic(w, wn=wn, c_rise=cr, c_drop=cd, gain=r.gain, lag_pole=r.lag_pole) / base
     return out
 
 
-def wave_responses(speed_ft_s: float | None = None) -> pd.DataFrame:
+def wave_responses(inputs: Inputs, speed_ft_s: float | None = None) -> pd.DataFrame:
     """Fig 6.3's traces simulated: the run over the 10 ft waves with the control off and on.
 
     Heave height and acceleration of the open loop (Eq 7.11) and of each closed-loop
@@ -333,11 +363,9 @@ def wave_responses(speed_ft_s: float | None = None) -> pd.DataFrame:
     ValueError
         as :func:`hoverlib.craft.heave.wave_run` (a non-positive speed).
     """
-    from hoverlib import lti
-
-    v = P.get("arm_speed_ft_s") if speed_ft_s is None else float(speed_ft_s)
-    lam, n = P.get("wavelength_ft"), P.get("n_waves")
-    systems = {"off": open_loop(), **{name: closed_loop_reading(name) for name in READINGS}}
+    v = inputs.arm_speed_ft_s if speed_ft_s is None else float(speed_ft_s)
+    lam, n = inputs.wavelength_ft, inputs.n_waves
+    systems = {"off": open_loop(), **{name: closed_loop_reading(inputs, name) for name in READINGS}}
     cols: dict[str, np.ndarray] = {}
     for name, sys in systems.items():
         t, ddh, w = heave.wave_run(sys, v, wavelength_ft=lam, n_waves=n)
@@ -349,57 +377,71 @@ def wave_responses(speed_ft_s: float | None = None) -> pd.DataFrame:
     return out
 
 
-def plot_wave_responses(speeds_ft_s: tuple[float, ...] | None = None):  # noqa: ANN201 (matplotlib)
-    """Fig 6.3 rebuilt: height (top) and acceleration (bottom), control off and on, one column per speed.
+@dataclass(frozen=True)
+class WaveRuns:
+    """Fig 6.3 rebuilt: the traces of :func:`wave_responses` (``runs``) at each arm speed of ``speeds`` (ft/s)."""
+
+    speeds: tuple[float, ...]
+    runs: tuple[pd.DataFrame, ...]
+
+    def plot(self):  # noqa: ANN201 (matplotlib)
+        """Height (top) and acceleration (bottom), control off and on, one column per speed; returns the axes.
+
+        Readings 1 (nearest loop) and 3 (series lag) are drawn; reading 2 lies close to 1.
+        """
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(2, len(self.speeds), figsize=(4.6 * len(self.speeds), 5.2), sharex="col",
+                                 squeeze=False)  # fmt: skip
+        styles = {"off": ("k", "-", "control off (Eq 7.11)"), "nearest": ("C0", "--", "on: 1, nearest loop"),
+                  "series": ("C3", "-.", "on: 3, series lag")}  # fmt: skip
+        for j, (v, r) in enumerate(zip(self.speeds, self.runs, strict=True)):
+            t = r.index.to_numpy()
+            axes[0, j].plot(t, r["wave"], color="0.7", lw=2.5, label="wave $h_w$")
+            for name, (c, ls, label) in styles.items():
+                axes[0, j].plot(t, r[f"{name} h"], color=c, ls=ls, lw=1.2, label=label)
+                axes[1, j].plot(t, r[f"{name} h''"], color=c, ls=ls, lw=1.2, label=label)
+            for a in axes[:, j]:
+                a.axvspan(r.attrs["t_start"], r.attrs["t_end"], color="0.93", zorder=0)
+            axes[0, j].set_title(f"{v:.0f} ft/s", fontsize=10)
+            axes[1, j].set_xlabel("time (s)")
+        axes[0, 0].set_ylabel("heave height / wave height")
+        axes[1, 0].set_ylabel("heave acceleration\n(wave heights / s²)")
+        fig.tight_layout(rect=(0, 0.07, 1, 1))
+        handles, labels = axes[0, 0].get_legend_handles_labels()
+        fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=4)
+        return axes
+
+
+def wave_runs(inputs: Inputs, speeds_ft_s: tuple[float, ...] | None = None) -> WaveRuns:
+    """:func:`wave_responses` at each of ``speeds_ft_s`` (Fig 6.3; :meth:`WaveRuns.plot` draws it).
 
     Default speeds: ``arm_speed_ft_s`` and the speed of the largest reduction of the
-    nearest loop (:func:`reduction_curves`). Readings 1 (nearest loop) and 3 (series
-    lag) are drawn; reading 2 lies close to 1.
+    nearest loop (:func:`reduction_curves`).
     """
-    import matplotlib.pyplot as plt
-
     if speeds_ft_s is None:
-        rc = reduction_curves()
-        speeds_ft_s = (P.get("arm_speed_ft_s"), float(rc.speeds[np.argmax(rc.run["nearest"])]))
-    fig, axes = plt.subplots(2, len(speeds_ft_s), figsize=(4.6 * len(speeds_ft_s), 5.2), sharex="col",
-                             squeeze=False)  # fmt: skip
-    styles = {"off": ("k", "-", "control off (Eq 7.11)"), "nearest": ("C0", "--", "on: 1, nearest loop"),
-              "series": ("C3", "-.", "on: 3, series lag")}  # fmt: skip
-    for j, v in enumerate(speeds_ft_s):
-        r = wave_responses(v)
-        t = r.index.to_numpy()
-        axes[0, j].plot(t, r["wave"], color="0.7", lw=2.5, label="wave $h_w$")
-        for name, (c, ls, label) in styles.items():
-            axes[0, j].plot(t, r[f"{name} h"], color=c, ls=ls, lw=1.2, label=label)
-            axes[1, j].plot(t, r[f"{name} h''"], color=c, ls=ls, lw=1.2, label=label)
-        for a in axes[:, j]:
-            a.axvspan(r.attrs["t_start"], r.attrs["t_end"], color="0.93", zorder=0)
-        axes[0, j].set_title(f"{v:.0f} ft/s", fontsize=10)
-        axes[1, j].set_xlabel("time (s)")
-    axes[0, 0].set_ylabel("heave height / wave height")
-    axes[1, 0].set_ylabel("heave acceleration\n(wave heights / s²)")
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=4)
-    return axes
+        rc = reduction_curves(inputs)
+        speeds_ft_s = (inputs.arm_speed_ft_s, float(rc.speeds[np.argmax(rc.run["nearest"])]))
+    return WaveRuns(tuple(float(v) for v in speeds_ft_s), tuple(wave_responses(inputs, v) for v in speeds_ft_s))
 
 
-def _reduction_at_arm(name: str) -> float:
+def reduction_at_arm(inputs: Inputs, name: str) -> float:
     """rms reduction (%) of reading ``name`` over the run at ``arm_speed_ft_s``."""
-    lam, n = P.get("wavelength_ft"), P.get("n_waves")
+    lam, n = inputs.wavelength_ft, inputs.n_waves
     return 100.0 * float(
         heave.rms_reduction(
-            closed_loop_reading(name), open_loop(), P.get("arm_speed_ft_s"), wavelength_ft=lam, n_waves=n
+            closed_loop_reading(inputs, name), open_loop(), inputs.arm_speed_ft_s, wavelength_ft=lam, n_waves=n
         )[0]  # fmt: skip
     )
 
 
 for _name in READINGS:
-    register(f"ch6.fig6_4.reduction.{_name}", lambda _name=_name: _reduction_at_arm(_name))
-    register(f"ch6.fig6_4.max.{_name}", lambda _name=_name: 100.0 * float(np.max(reduction_curves().run[_name])))
-register("ch6.fig6_4.band40_low.nearest", lambda: reduction_curves().band("nearest")[0])
-register("ch6.fig6_4.band40_high.nearest", lambda: reduction_curves().band("nearest")[1])
-register("ch6.fig6_4.band40_low.series", lambda: reduction_curves().band("series")[0])
+    LEDGER.register(f"ch6.fig6_4.reduction.{_name}", lambda inputs, _name=_name: reduction_at_arm(inputs, _name))
+    LEDGER.register(f"ch6.fig6_4.max.{_name}",
+                    lambda inputs, _name=_name: 100.0 * float(np.max(reduction_curves(inputs).run[_name])))  # fmt: skip
+LEDGER.register("ch6.fig6_4.band40_low.nearest", lambda inputs: reduction_curves(inputs).band("nearest")[0])
+LEDGER.register("ch6.fig6_4.band40_high.nearest", lambda inputs: reduction_curves(inputs).band("nearest")[1])
+LEDGER.register("ch6.fig6_4.band40_low.series", lambda inputs: reduction_curves(inputs).band("series")[0])
 
 
 # --------------------------------------------------------------------------- §6.1.3: drag, Eqs 6.3-6.5
@@ -426,13 +468,14 @@ def aero_drag(
     return weight_n * c_dc * (s_f_m2 / a_e_m2) * k
 
 
-def pc_ratio_for_drag_reduction(reduction_pct: float | None = None) -> float:
+def pc_ratio_for_drag_reduction(reduction_pct: float) -> float:
     """``P_c(on) / P_c(off)`` that gives ``reduction_pct`` of D_aero at fixed W and Fr: ``1 / (1 - r)``.
 
     Reading (a) of Eqs 6.4-6.5: the weight held fixed and ``P_c`` free, so ``D_aero`` is
-    proportional to ``1 / P_c``.
+    proportional to ``1 / P_c``. The page's reduction is the ``drag_reduction_pct`` input
+    (22.4 %, §6.1.3).
     """
-    r = P.get("drag_reduction_pct") if reduction_pct is None else reduction_pct
+    r = reduction_pct
     if not (np.isfinite(r) and 0 <= r < 100):
         raise ValueError(f"reduction must be in [0, 100) %, got {r!r}")
     base = dict(c_dc=1.0, s_f_m2=1.0, a_e_m2=1.0, froude=1.0, length_m=1.0, weight_n=1.0)
@@ -441,19 +484,23 @@ def pc_ratio_for_drag_reduction(reduction_pct: float | None = None) -> float:
     return float(d_off / ((1 - r / 100.0) * d_off))
 
 
-def drag_reduction_at_equilibrium(pc_ratio: float | None = None) -> float:
+def drag_reduction_at_equilibrium(pc_ratio: float) -> float:
     """D_aero reduction (%) when ``P_c`` changes by ``pc_ratio`` with the weight carried: ``W = P_c A_e``.
 
     Reading (b): in the steady state the cushion carries the craft (§5.1.4), so ``W`` and
     ``P_c`` change together and ``D_aero = C_DC S_F rho V^2 / 2`` at constant Fr, whatever
-    ``P_c`` is: the reduction is zero. Default ``pc_ratio``: that of reading (a).
+    ``P_c`` is: the reduction is zero. The page's ratio is that of reading (a),
+    :func:`pc_ratio_for_drag_reduction`.
     """
-    ratio = pc_ratio_for_drag_reduction() if pc_ratio is None else pc_ratio
+    ratio = pc_ratio
     a_e, length, fr = constants.get("cushion_area_m2"), constants.get("cushion_length_m"), 1.0
     p_off = 1000.0
     d = [aero_drag(p * a_e, 1.0, 1.0, a_e, fr, p, length) for p in (p_off, ratio * p_off)]
     return float(100.0 * (1.0 - d[1] / d[0]))
 
 
-rebuilds("ch6.eq6_5.pc_ratio")(pc_ratio_for_drag_reduction)
-rebuilds("ch6.eq6_4.drag_reduction")(drag_reduction_at_equilibrium)
+LEDGER.register("ch6.eq6_5.pc_ratio", lambda inputs: pc_ratio_for_drag_reduction(inputs.drag_reduction_pct))
+LEDGER.register(
+    "ch6.eq6_4.drag_reduction",
+    lambda inputs: drag_reduction_at_equilibrium(pc_ratio_for_drag_reduction(inputs.drag_reduction_pct)),
+)

@@ -1,14 +1,35 @@
 """The Chapter 7 page (dynamic analysis): the identifications as surrogate experiments, and the heave loop.
 
+:mod:`hoverlib.chapters.ch7.inputs`
+    the page's :class:`Inputs` and its ledger (:data:`LEDGER`, :func:`compare`);
+:mod:`hoverlib.chapters.ch7.surrogates`
+    the surrogate experiments of Figs 7.2-7.17 and the fits identified from them;
+:mod:`hoverlib.chapters.ch7.surrogate_rows`
+    the surrogate ledger rows of Eqs 7.1-7.12: their tolerances and identifiability;
 :mod:`hoverlib.chapters.ch7.identification`
-    the surrogate experiments of Eqs 7.1-7.12 and Figs 7.2-7.17 and their fits;
+    what the identifications show, section by section (Fig 7.4's rise times against
+    Appendices A and B, the releases of Fig 7.5, the 3.3 ft waves, the hold);
 :mod:`hoverlib.chapters.ch7.loop`
-    the loop of Fig 7.10 against Eq 7.12: the root locus of Fig 7.12, the gains and
-    structures nearest Eq 7.12, the loss of hover height.
+    the loop of Fig 7.10 against Eq 7.12 (the root locus of Fig 7.12) and Fig 7.8;
+:mod:`hoverlib.chapters.ch7.height_loss`
+    the loss of hover height of §§7.1.2 and 7.1.4.
+
+Every public name of the six modules is a name of the package: ``ch7.fit(inputs, "fig7_2")``.
 """
 
-from hoverlib.chapters.ch7 import identification, loop
+from hoverlib.chapters.ch7 import height_loss, identification, inputs, loop, surrogate_rows, surrogates
+from hoverlib.chapters.ch7.height_loss import *  # noqa: F403
 from hoverlib.chapters.ch7.identification import *  # noqa: F403
+from hoverlib.chapters.ch7.inputs import *  # noqa: F403
 from hoverlib.chapters.ch7.loop import *  # noqa: F403
+from hoverlib.chapters.ch7.surrogate_rows import *  # noqa: F403
+from hoverlib.chapters.ch7.surrogates import *  # noqa: F403
 
-__all__ = [*identification.__all__, *loop.__all__]
+__all__ = [
+    *inputs.__all__,
+    *surrogates.__all__,
+    *surrogate_rows.__all__,
+    *identification.__all__,
+    *loop.__all__,
+    *height_loss.__all__,
+]
