@@ -36,8 +36,7 @@ from matplotlib.figure import Figure
 from hoverlib import ledger, ride, tables, wiener
 from hoverlib.book import conclusions as ch10
 from hoverlib.book import landing, replication, scope, whatif
-from hoverlib.chapters import appA, appB, appC, appE, appF, ch2, ch4, ch5, ch6, ch7, ch8, ch9
-from hoverlib.chapters.ch7 import loop as ch7_loop
+from hoverlib.chapters import appA, appB, appC, appD, appE, appF, ch2, ch4, ch5, ch6, ch7, ch8, ch9
 from hoverlib.craft import (
     compressible_heave,
     control_system,
@@ -1036,12 +1035,16 @@ CASES: list[Case] = [
         r"reading must be 'table' or 'printed', got 'exact'",
     ),
     # ------------------------------------------------------------------ rebuild.ch6 (Chapter 6)
-    Case("rebuild.ch6.h_loss_mm.nan", lambda p: ch6.h_loss_mm(NAN), r"h_n contains NaN"),
-    Case("rebuild.ch6.h_loss_mm.outside", lambda p: ch6.h_loss_mm(9.0), r"outside Table 5.1"),
-    Case("rebuild.ch6.h_loss_mm.below_table", lambda p: ch6.h_loss_mm(-3.0), r"no height in Table 5.1 gives P_c"),
+    Case("rebuild.ch6.h_loss_mm.nan", lambda p: ch6.h_loss_mm(ch6.Inputs.build(), NAN), r"h_n contains NaN"),
+    Case("rebuild.ch6.h_loss_mm.outside", lambda p: ch6.h_loss_mm(ch6.Inputs.build(), 9.0), r"outside Table 5.1"),
+    Case(
+        "rebuild.ch6.h_loss_mm.below_table",
+        lambda p: ch6.h_loss_mm(ch6.Inputs.build(), -3.0),
+        r"no height in Table 5.1 gives P_c",
+    ),
     Case(
         "rebuild.ch6.closed_loop_reading.unknown",
-        lambda p: ch6.closed_loop_reading("parallel"),
+        lambda p: ch6.closed_loop_reading(ch6.Inputs.build(), "parallel"),
         r"reading must be one of \['nearest', 'pair', 'series'\], got 'parallel'",
     ),
     Case(
@@ -1072,58 +1075,111 @@ CASES: list[Case] = [
     # ------------------------------------------------------------------ rebuild.ch7 (Chapter 7 surrogates)
     Case(
         "rebuild.ch7.experiment.unknown",
-        lambda p: ch7.experiment("fig7_99"),
+        lambda p: ch7.experiment(ch7.Inputs.build(), "fig7_99"),
         r"no surrogate experiment 'fig7_99'",
         KeyError,
     ),
     Case(
         "rebuild.ch7.experiment.release_index",
-        lambda p: ch7.experiment("release", 9),
+        lambda p: ch7.experiment(ch7.Inputs.build(), "release", 9),
         r"release index must be an integer 0..5 .*, got 9",
     ),
-    Case("rebuild.ch7.experiment.release_none", lambda p: ch7.experiment("release"), r"release index .* got None"),
-    Case("rebuild.ch7.fit.unknown", lambda p: ch7.fit("fig7_99"), r"no Chapter 7 fit 'fig7_99'", KeyError),
-    Case("rebuild.ch7.fit.missing_trace", lambda p: ch7.fit("fig7_7"), r"fit\('fig7_7'\) needs the trace"),
-    Case("rebuild.ch7.fit.unknown_trace", lambda p: ch7.fit("fig7_7", "speed"), r"no trace 'speed'", KeyError),
-    Case("rebuild.ch7.fit.reading", lambda p: ch7.fit("fig7_14", "B"), r"reading must be 'start', 'A', .* got 'B'"),
+    Case(
+        "rebuild.ch7.experiment.release_none",
+        lambda p: ch7.experiment(ch7.Inputs.build(), "release"),
+        r"release index .* got None",
+    ),
+    Case(
+        "rebuild.ch7.fit.unknown",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_99"),
+        r"no Chapter 7 fit 'fig7_99'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.fit.missing_trace",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_7"),
+        r"fit\('fig7_7'\) needs the trace",
+    ),
+    Case(
+        "rebuild.ch7.fit.unknown_trace",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_7", "speed"),
+        r"no trace 'speed'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.fit.reading",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_14", "B"),
+        r"reading must be 'start', 'A', .* got 'B'",
+    ),
     Case("rebuild.ch7.zeta_of.negative_constant", lambda p: ch7.zeta_of((1.0, -4.0)), r"needs finite b and c > 0"),
     Case("rebuild.ch7.zeta_of.nan", lambda p: ch7.zeta_of((NAN, 4.0)), r"needs finite b and c > 0.*nan"),
     Case("rebuild.ch7.zeta_of.wrong_length", lambda p: ch7.zeta_of((1.0,)), r"given as \(b, c\), got \(1.0,\)"),
     Case(
         "rebuild.ch7.quantity.unknown",
-        lambda p: ch7.quantity("ch7.eq7_1.zeros"),
+        lambda p: ch7.quantity(ch7.Inputs.build(), "ch7.eq7_1.zeros"),
         r"'ch7.eq7_1.zeros' is not a Chapter 7 surrogate ledger row; did you mean ch7.eq7_1.zero",
         KeyError,
     ),
     Case(
-        "rebuild.ch7.rebuilt_sd.unknown", lambda p: ch7.rebuilt_sd("ch7.nope"), r"not a Chapter 7 surrogate", KeyError
+        "rebuild.ch7.rebuilt_sd.unknown",
+        lambda p: ch7.rebuilt_sd(ch7.Inputs.build(), "ch7.nope"),
+        r"not a Chapter 7 surrogate",
+        KeyError,
     ),
-    Case("rebuild.ch7.tolerance.unknown", lambda p: ch7.tolerance("ch7.nope", 1.0), r"not a Chapter 7", KeyError),
+    Case(
+        "rebuild.ch7.tolerance.unknown",
+        lambda p: ch7.tolerance(ch7.Inputs.build(), "ch7.nope", 1.0),
+        r"not a Chapter 7",
+        KeyError,
+    ),
     Case(
         "rebuild.ch7.tolerance.zero_thesis_value",
-        lambda p: ch7.tolerance("ch7.eq7_1.zero", 0.0),
+        lambda p: ch7.tolerance(ch7.Inputs.build(), "ch7.eq7_1.zero", 0.0),
         r"finite non-zero thesis value, got 0.0",
     ),
     Case(
-        "rebuild.ch7.tolerance.nan", lambda p: ch7.tolerance("ch7.eq7_1.zero", NAN), r"non-zero thesis value, got nan"
+        "rebuild.ch7.tolerance.nan",
+        lambda p: ch7.tolerance(ch7.Inputs.build(), "ch7.eq7_1.zero", NAN),
+        r"non-zero thesis value, got nan",
     ),
-    Case("rebuild.ch7.cramer_rao_sd.unknown", lambda p: ch7.cramer_rao_sd("ch7.nope"), r"not a Chapter 7", KeyError),
+    Case(
+        "rebuild.ch7.cramer_rao_sd.unknown",
+        lambda p: ch7.cramer_rao_sd(ch7.Inputs.build(), "ch7.nope"),
+        r"not a Chapter 7",
+        KeyError,
+    ),
     Case(
         "rebuild.ch7.cramer_rao_sd.no_truth",
-        lambda p: ch7.cramer_rao_sd("ch7.fig7_15.quad_s"),
+        lambda p: ch7.cramer_rao_sd(ch7.Inputs.build(), "ch7.fig7_15.quad_s"),
         r"has no true model of the fit's structure",
     ),
-    Case("rebuild.ch7.true_value.no_truth", lambda p: ch7.true_value("ch7.fig7_15.quad_s"), r"has no true model"),
-    Case("rebuild.ch7.identifiable_noise.unknown", lambda p: ch7.identifiable_noise("x"), r"not a Chapter 7", KeyError),
     Case(
-        "rebuild.ch7.identifiability_table.empty", lambda p: ch7.identifiability_table([]), r"needs a list of row ids"
+        "rebuild.ch7.true_value.no_truth",
+        lambda p: ch7.true_value(ch7.Inputs.build(), "ch7.fig7_15.quad_s"),
+        r"has no true model",
     ),
     Case(
-        "rebuild.ch7.identifiability_table.string",
-        lambda p: ch7.identifiability_table("ch7.eq7_3.zero"),
+        "rebuild.ch7.identifiable_noise.unknown",
+        lambda p: ch7.identifiable_noise(ch7.Inputs.build(), "x"),
+        r"not a Chapter 7",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.identifiability.empty",
+        lambda p: ch7.identifiability(ch7.Inputs.build(), []),
+        r"needs a list of row ids",
+    ),
+    Case(
+        "rebuild.ch7.identifiability.string",
+        lambda p: ch7.identifiability(ch7.Inputs.build(), "ch7.eq7_3.zero"),
         r"needs a list of row ids, got 'ch7.eq7_3.zero'",
     ),
-    Case("rebuild.ch7.plot_identifiability.empty", lambda p: ch7.plot_identifiability([]), r"needs a list of row ids"),
+    Case(
+        "rebuild.ch7.identifiability.unknown_row",
+        lambda p: ch7.identifiability(ch7.Inputs.build(), ["ch7.eq7_3.zeros"]),
+        r"'ch7.eq7_3.zeros' is not a Chapter 7 surrogate ledger row",
+        KeyError,
+    ),
     Case(
         "rebuild.ch7.rise_time_63.unstable",
         lambda p: ch7.rise_time_63(control.tf([1.0], [1.0, -1.0])),
@@ -1149,64 +1205,97 @@ CASES: list[Case] = [
         lambda p: ch7.rise_time_63(control.tf([1.0], [100.0, 1.0]), t_max=1.0),
         r"does not reach 63.2 % of 1 within 1.0 s",
     ),
-    Case("rebuild.ch7.release_window.negative", lambda p: ch7.release_window(-1), r"release index .* got -1"),
-    Case("rebuild.ch7.release_prediction.index", lambda p: ch7.release_prediction(6), r"release index .* got 6"),
-    Case("rebuild.ch7.release_ratio_sd.which", lambda p: ch7.release_ratio_sd("gain"), r"'zeta' or 'wn', got 'gain'"),
+    Case(
+        "rebuild.ch7.release_window.negative",
+        lambda p: ch7.release_window(ch7.Inputs.build(), -1),
+        r"release index .* got -1",
+    ),
+    Case(
+        "rebuild.ch7.release_prediction.index",
+        lambda p: ch7.release_prediction(ch7.Inputs.build(), 6),
+        r"release index .* got 6",
+    ),
+    Case(
+        "rebuild.ch7.release_ratio_sd.which",
+        lambda p: ch7.release_ratio_sd(ch7.Inputs.build(), "gain"),
+        r"'zeta' or 'wn', got 'gain'",
+    ),
     Case(
         "rebuild.ch7.cost_profile_real_pole.negative",
-        lambda p: ch7.cost_profile_real_pole("height", (-5.0,)),
+        lambda p: ch7.cost_profile_real_pole(ch7.Inputs.build(), "height", (-5.0,)),
         r"positive finite magnitudes \(rad/s\), got \(-5.0,\)",
     ),
     Case(
         "rebuild.ch7.cost_profile_real_pole.empty",
-        lambda p: ch7.cost_profile_real_pole("height", ()),
+        lambda p: ch7.cost_profile_real_pole(ch7.Inputs.build(), "height", ()),
         r"non-empty sequence of positive finite magnitudes",
     ),
-    Case("rebuild.ch7.profile_table.trace", lambda p: ch7.profile_table("speed"), r"no trace 'speed'", KeyError),
-    Case("rebuild.ch7.quadratic_3p3ft.reading", lambda p: ch7.quadratic_3p3ft("B"), r"reading must be .* got 'B'"),
-    # ------------------------------------------------------------------ rebuild.ch7_loop (Figs 7.8, 7.12, height loss)
     Case(
-        "rebuild.ch7_loop.pair_zeta_wn.real",
-        lambda p: ch7_loop.pair_zeta_wn(np.array([-1.0, -2.0, -3.0])),
+        "rebuild.ch7.profile_table.trace",
+        lambda p: ch7.profile_table(ch7.Inputs.build(), "speed"),
+        r"no trace 'speed'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.quadratic_3p3ft.reading",
+        lambda p: ch7.quadratic_3p3ft(ch7.Inputs.build(), "B"),
+        r"reading must be .* got 'B'",
+    ),
+    # ------------------------------------------------------------------ rebuild.ch7 loop (Figs 7.8, 7.12, height loss)
+    Case(
+        "heave.pair_zeta_wn.real",
+        lambda p: heave.pair_zeta_wn(np.array([-1.0, -2.0, -3.0])),
         r"no complex pair among",
     ),
-    Case("rebuild.ch7_loop.pair_zeta_wn.empty", lambda p: ch7_loop.pair_zeta_wn(np.array([])), r"non-empty array"),
+    Case("heave.pair_zeta_wn.empty", lambda p: heave.pair_zeta_wn(np.array([])), r"non-empty array"),
     Case(
-        "rebuild.ch7_loop.pair_zeta_wn.nan",
-        lambda p: ch7_loop.pair_zeta_wn(np.array([complex(NAN, 1.0), complex(NAN, -1.0)])),
+        "heave.pair_zeta_wn.nan",
+        lambda p: heave.pair_zeta_wn(np.array([complex(NAN, 1.0), complex(NAN, -1.0)])),
         r"non-empty array of finite numbers",
     ),
     Case(
-        "rebuild.ch7_loop.s_coefficient.negative",
-        lambda p: ch7_loop.s_coefficient(-1.0),
+        "rebuild.ch7.s_coefficient.negative",
+        lambda p: ch7.s_coefficient(-1.0),
         r"lag_pole must be finite and >= 0 \(rad/s\), got -1.0",
     ),
-    Case("rebuild.ch7_loop.s_coefficient.nan", lambda p: ch7_loop.s_coefficient(NAN), r"lag_pole .* got nan"),
+    Case("rebuild.ch7.s_coefficient.nan", lambda p: ch7.s_coefficient(NAN), r"lag_pole .* got nan"),
     Case(
-        "rebuild.ch7_loop.pole_1000_effect.against",
-        lambda p: ch7_loop.pole_1000_effect("nothing"),
+        "rebuild.ch7.pole_1000_effect.against",
+        lambda p: ch7.pole_1000_effect(ch7.Inputs.build(), "nothing"),
         r"against must be one of \['flat_plate', 'dropped'\], got 'nothing'",
     ),
-    Case("rebuild.ch7_loop.damping_pair.ratio", lambda p: ch7_loop.damping_pair(0.5), r"must be at least 1, got 0.5"),
-    Case("rebuild.ch7_loop.damping_pair.nan", lambda p: ch7_loop.damping_pair(NAN), r"must be at least 1, got nan"),
+    Case("heave.damping_pair.ratio", lambda p: heave.damping_pair(0.5), r"must be at least 1, got 0.5"),
+    Case("heave.damping_pair.nan", lambda p: heave.damping_pair(NAN), r"must be at least 1, got nan"),
     Case(
-        "rebuild.ch7_loop.damping_pair.negative_mean",
-        lambda p: ch7_loop.damping_pair(2.0, -1.0),
+        "heave.damping_pair.negative_mean",
+        lambda p: heave.damping_pair(2.0, -1.0),
         r"c_mean must be positive and finite \(1/s\), got -1.0",
     ),
     Case(
-        "rebuild.ch7_loop.loss_at.zero_frequency",
-        lambda p: ch7_loop.loss_at(0.0, c_mean=10.92, wn=26.0),
+        "rebuild.ch7.loss_at.zero_frequency",
+        lambda p: ch7.loss_at(ch7.Inputs.build(), 0.0, c_mean=10.92, wn=26.0),
         r"omega_e must be positive and finite \(rad/s\), got 0.0",
     ),
     Case(
-        "rebuild.ch7_loop.loss_at.negative_frequency",
-        lambda p: ch7_loop.loss_at(-1.0, c_mean=10.92, wn=26.0),
+        "rebuild.ch7.loss_at.negative_frequency",
+        lambda p: ch7.loss_at(ch7.Inputs.build(), -1.0, c_mean=10.92, wn=26.0),
         r"omega_e must be positive .* got -1.0",
     ),
-    Case("rebuild.ch7_loop.loss_at.zero_wn", lambda p: ch7_loop.loss_at(15.0, c_mean=10.92, wn=0.0), r"need wn > 0"),
-    Case("rebuild.ch7_loop.zeta_ways.zero", lambda p: ch7_loop.zeta_ways(0.0), r"omega_e must be positive and finite"),
-    Case("rebuild.ch7_loop.zeta_ways.nan", lambda p: ch7_loop.zeta_ways(NAN), r"omega_e must be positive and finite"),
+    Case(
+        "rebuild.ch7.loss_at.zero_wn",
+        lambda p: ch7.loss_at(ch7.Inputs.build(), 15.0, c_mean=10.92, wn=0.0),
+        r"need wn > 0",
+    ),
+    Case(
+        "rebuild.ch7.zeta_ways.zero",
+        lambda p: ch7.zeta_ways(ch7.Inputs.build(), 0.0),
+        r"omega_e must be positive and finite",
+    ),
+    Case(
+        "rebuild.ch7.zeta_ways.nan",
+        lambda p: ch7.zeta_ways(ch7.Inputs.build(), NAN),
+        r"omega_e must be positive and finite",
+    ),
     # ------------------------------------------------------------------ rebuild.appE (Appendix E studies)
     Case(
         "rebuild.appE.perturbed_start.negative_scale",
@@ -2022,8 +2111,8 @@ CASES: list[Case] = [
         r"figure must be one of \['1.6', '3.1', '3.3', '8.7a', '8.7b', '8.7c'\]",
     ),
     # ------------------------------------------------------------------ rebuild modules of these pages
-    Case("rebuild.ch2.inner_loop.nan_gain", lambda p: ch2.inner_loop(NAN), r"k_p must be finite"),
-    Case("rebuild.ch2.system.nan_gain", lambda p: ch2.system(k_a=NAN), r"k_a must be finite"),
+    Case("rebuild.ch2.inner_loop.nan_gain", lambda p: ch2.inner_loop(ch2.Inputs.build(), NAN), r"k_p must be finite"),
+    Case("rebuild.ch2.system.nan_gain", lambda p: ch2.system(ch2.Inputs.build(), k_a=NAN), r"k_a must be finite"),
     Case(
         "rebuild.ch4.conversion.unknown",
         lambda p: ch4.conversion("ch4.conv.hull_lenght"),
@@ -2037,7 +2126,11 @@ CASES: list[Case] = [
         r"the ledger lacks column\(s\) \['source', 'evidence', 'status', 'errata'\]",
     ),
     Case("rebuild.ch10.rows_for.not_a_conclusion", lambda p: ch10.rows_for(7), r"expected a Conclusion or its key"),
-    Case("rebuild.appA.model.reading", lambda p: appA.model("absolut"), r"reading must be 'absolute' or 'gauge'"),
+    Case(
+        "rebuild.appA.model.reading",
+        lambda p: appA.model(appA.Inputs.build(), "absolut"),
+        r"reading must be 'absolute' or 'gauge'",
+    ),
     Case("rebuild.appB.column.unknown", lambda p: appB.column("1.80"), r"Table A has no column '1.80'"),
     Case(
         "rebuild.appB.rebuild_entry.unknown",
@@ -2047,16 +2140,21 @@ CASES: list[Case] = [
     Case("rebuild.appB.row_id.column", lambda p: appB.row_id("v_1", "1.80"), r"Table A has no column '1.80'"),
     Case("rebuild.appB.row_id.entry", lambda p: appB.row_id("v_3", "1.78"), r"Table A entry 'v_3' is not rebuilt"),
     Case("rebuild.appB.b11_model.column", lambda p: appB.b11_model("9"), r"Table A has no column '9'"),
+    Case(
+        "rebuild.appD.Inputs.build.zero_dt",
+        lambda p: appD.Inputs.build(conditioning_dt=0.0),
+        r"parameter 'conditioning_dt' .* outside its physical range",
+    ),
     Case("rebuild.appC.lift_at.nan", lambda p: appC.lift_at(NAN), r"alpha_deg must lie in \[0, 20\], got nan"),
     Case("rebuild.appC.lift_at.outside", lambda p: appC.lift_at(25.0), r"alpha_deg must lie in \[0, 20\], got 25"),
     Case(
         "rebuild.appF.parameters_7_10.reading",
-        lambda p: appF.parameters_7_10("estimated"),
+        lambda p: appF.parameters_7_10(appF.Inputs.build(), "estimated"),
         r"reading must be 'measured' or 'lift slope'",
     ),
     Case(
         "rebuild.appF.parameters_7_10.form",
-        lambda p: appF.parameters_7_10("measured", "7.8"),
+        lambda p: appF.parameters_7_10(appF.Inputs.build(), "measured", "7.8"),
         r"form must be 'F.1' or '7.9'",
     ),
 ]
@@ -2112,6 +2210,7 @@ LEAF_TO_ID = {
     "chapters.appA": "rebuild",
     "chapters.appB": "rebuild",
     "chapters.appC": "rebuild",
+    "chapters.appD": "rebuild",
     "chapters.appE": "rebuild",
     "chapters.appF": "rebuild",
     "chapters.ch2": "rebuild",
@@ -2119,8 +2218,12 @@ LEAF_TO_ID = {
     "chapters.ch4": "rebuild",
     "chapters.ch5": "rebuild",
     "chapters.ch6": "rebuild",
+    "chapters.ch7.height_loss": "rebuild",
     "chapters.ch7.identification": "rebuild",
+    "chapters.ch7.inputs": "rebuild",
     "chapters.ch7.loop": "rebuild",
+    "chapters.ch7.surrogate_rows": "rebuild",
+    "chapters.ch7.surrogates": "rebuild",
     "chapters.ch8": "rebuild",
     "chapters.ch8.common": "rebuild",
     "chapters.ch8.design": "rebuild",
@@ -2139,6 +2242,7 @@ LEAF_TO_ID = {
     "craft.heave.damping": "nonlinear_damping",
     "craft.heave.loop": "heave_loop",
     "craft.heave.models": "heave_models",
+    "craft.heave.nearest_loop": "heave",
     "craft.heave.waves": "solid_waves",
     "craft.lumped_parameter": "lumped_parameter",
     "craft.sea": "sea",

@@ -1,11 +1,10 @@
-"""Appendices A, B, C/F and Chapters 2, 4, 10: the physics modules and their rebuilds."""
+"""Rounding and dimensions, Appendix B and Chapters 4, 10: the physics modules and their rebuilds."""
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
 
-import control
 import numpy as np
 import pytest
 import sympy as sp
@@ -13,14 +12,11 @@ import sympy as sp
 from hoverlib import ledger
 from hoverlib.book import conclusions as ch10
 from hoverlib.book import replication
-from hoverlib.chapters import appA, appB, appF, ch2, ch4
-from hoverlib.craft import compressible_heave as chv
-from hoverlib.craft import control_system as cs
-from hoverlib.craft import lumped_parameter as lp
+from hoverlib.chapters import appB, ch4
 from hoverlib.craft import transmission_line as tl
 from hoverlib.thesis import dimensions as D
-from hoverlib.thesis import models, rounding
 from hoverlib.thesis import parameters as P
+from hoverlib.thesis import rounding
 
 LEDGER = ledger.load_ledger().set_index("id")
 
@@ -61,89 +57,6 @@ def test_dimensions_catch_a_mixed_sum_and_a_dimensioned_function() -> None:
         D.dimension(sp.sinh(t), dims)
     with pytest.raises(ValueError, match="no dimension"):
         D.dimension(x * sp.Symbol("y"), dims)
-
-
-# --------------------------------------------------------------------------- Appendix A
-
-
-def test_lumped_model_is_the_helmholtz_resonator() -> None:
-    m = lp.lumped_model(r_h=2000.0, rho=1.225, length_m=1.43, area_m2=0.087, volume_m3=0.125, beta_ef_pa=1.4e5)
-    c = math.sqrt(1.4e5 / 1.225)
-    assert m.wn == pytest.approx(c * math.sqrt(0.087 / (1.43 * 0.125)))
-    assert m.zeta == pytest.approx(0.5 * m.R_h * m.C_h * m.wn)
-    # the 63 % rise time of a first-order system is its time constant
-    assert lp.rise_time(control.tf([1.0], [0.01, 1.0])) == pytest.approx(0.01, rel=1e-6)
-
-
-@pytest.mark.parametrize("zeta", [0.05, 0.2265, 0.7, 1.68])
-def test_rise_time_is_the_closed_form_second_order_crossing(zeta: float) -> None:
-    """The 63 % rise time of Eq A1's form against the textbook step response of a second-order system."""
-    from scipy.optimize import brentq
-
-    wn = 240.0
-    target = 1 - math.exp(-1)
-    if zeta < 1:
-        wd = wn * math.sqrt(1 - zeta**2)
-
-        def y(t: float) -> float:
-            return 1 - math.exp(-zeta * wn * t) * (math.cos(wd * t) + zeta / math.sqrt(1 - zeta**2) * math.sin(wd * t))
-    else:
-        r1, r2 = (-zeta * wn + sign * wn * math.sqrt(zeta**2 - 1) for sign in (1, -1))
-
-        def y(t: float) -> float:
-            return 1 + (r2 * math.exp(r1 * t) - r1 * math.exp(r2 * t)) / (r1 - r2)
-
-    # the first crossing lies before the first peak (t_p = pi / wd) for an underdamped system
-    hi = math.pi / (wn * math.sqrt(1 - zeta**2)) if zeta < 1 else 10 / (zeta * wn - wn * math.sqrt(zeta**2 - 1))
-    exact = brentq(lambda t: y(t) - target, 1e-9, hi, xtol=1e-15)
-    sys = control.tf([1.0], [1 / wn**2, 2 * zeta / wn, 1.0])
-    assert lp.rise_time(sys) == pytest.approx(exact, rel=1e-9)
-
-
-def test_wall_compliance_slows_the_model_to_the_target() -> None:
-    kw = dict(r_h=2000.0, rho=1.225, length_m=1.43, area_m2=0.087, volume_m3=0.125, beta_ef_pa=1.4e5)
-    beta_el = lp.wall_modulus_for(0.05, **kw)
-    assert lp.lumped_model(**kw, beta_el_pa=beta_el).rise_time == pytest.approx(0.05, rel=1e-6)
-
-
-@pytest.mark.parametrize(
-    ("call", "match"),
-    [
-        (lambda: lp.inertance(-1.0, 1.0, 1.0), "rho"),
-        (lambda: lp.capacitance(1.0, 0.0), "beta_pa"),
-        (lambda: lp.air_bulk_modulus(1.0, 1.0, p_atm_pa=-1.0), "p_atm_pa"),
-        (lambda: lp.air_bulk_modulus(math.nan, 1.0, p_atm_pa=0.0), "p_f_pa"),
-        (lambda: lp.effective_bulk_modulus(1e5, 0.0), "beta_el_pa"),
-        (lambda: lp.flow_resistance([1.0, 2.0], [1.0]), "one length"),
-        (lambda: lp.flow_resistance([1.0], [0.0]), "zero"),
-        (lambda: lp.flow_resistance([math.nan], [1.0]), "finite"),
-        (lambda: lp.rise_time(control.tf([1.0], [1.0, -1.0])), "stable"),
-        (lambda: lp.rise_time(control.tf([1.0], [1.0, 1.0]), fraction=1.5), "fraction"),
-        (
-            lambda: lp.wall_modulus_for(
-                1e-6, r_h=2e3, rho=1.2, length_m=1.4, area_m2=0.09, volume_m3=0.1, beta_ef_pa=1.4e5
-            ),
-            "not slower",
-        ),
-    ],
-)
-def test_lumped_parameter_bad_input(call, match: str) -> None:
-    with pytest.raises(ValueError, match=match):
-        call()
-
-
-def test_app_a_readings_and_the_ten_times_ratio() -> None:
-    assert appA.model().rise_time < appA.model("gauge").rise_time
-    assert appA.identified_rise_time() == pytest.approx(0.0889, abs=5e-5)
-    with P.override(wall_compliance_ratio=10.0):
-        assert appA.model().rise_time > 0.0056
-    with pytest.raises(ValueError, match="reading"):
-        appA.model("relative")
-
-
-def test_dimension_table_flags_only_a4() -> None:
-    t = appA.dimension_table()
-    assert list(t.index[~t["consistent"]]) == ["A4 as printed"]
 
 
 # --------------------------------------------------------------------------- Appendix B
@@ -187,71 +100,6 @@ def test_kgf_reading_is_what_reconciles_tau_s() -> None:
     si, _ = appB.rebuild_entry("tau_S_SI", "1.78")
     kgf, _ = appB.rebuild_entry("tau_S", "1.78")
     assert kgf / si == pytest.approx(tl.G_KGF)
-
-
-# --------------------------------------------------------------------------- Appendices C, F; Chapter 2
-
-
-def test_derived_c26_is_f1_in_the_long_wave_limit() -> None:
-    eq = chv.f1_from_c26()
-    assert eq["difference"] == 0
-    L, B_c = chv.SYMBOLS["L"], chv.SYMBOLS["B_c"]
-    assert sp.simplify(eq["C_hw1_long_wave"] - 2 * (L + B_c)) == 0
-    assert sp.simplify(eq["C_hw2_long_wave"] - L * B_c) == 0
-
-
-def test_misprints_are_found_where_the_errata_say() -> None:
-    m = chv.misprints()
-    assert set(m.index[~m["agree"]]) == {"C13", "C23", "C15-C17", "C26, s^2"}
-
-
-def test_physical_parameters_invert_eq_7_9() -> None:
-    p = chv.physical_parameters(models.C_7_10, 1.039, 69.4)
-    den = [1.0, -p.C_B * p.R, p.C_B * 1.039**2 / 69.4, p.C_B * 1.039 * p.G / 69.4]
-    np.testing.assert_allclose(den, models.C_7_10, rtol=1e-12)
-
-
-@pytest.mark.parametrize(
-    ("call", "match"),
-    [
-        (lambda: chv.physical_parameters([1.0, 2.0, 3.0], 1.0, 1.0), "cubic"),
-        (lambda: chv.physical_parameters([1.0, 2.0, -3.0, 4.0], 1.0, 1.0), "positive"),
-        (lambda: chv.physical_parameters(models.C_7_10, 0.0, 1.0), "area_m2"),
-        (lambda: chv.physical_parameters(models.C_7_10, 1.0, 1.0, form="7.11"), "form"),
-        (lambda: chv.wave_factors(1.4, 0.7, -3.0), "wavelength_m"),
-        (lambda: chv.cushion_volume(0.0, 1e3, 1e5), "c_b"),
-        (lambda: cs.rigid_skirt_gain(1.0, 0.0), "hull mass"),
-        (lambda: cs.inner_loop(models.G_alpha(), models.G_alphaL(), models.G_LC(), k_p=math.inf), "k_p"),
-        (lambda: cs.named(control.tf([[[1.0], [1.0]]], [[[1.0, 1.0], [1.0, 2.0]]]), "x", "u", "y"), "SISO"),
-        (lambda: cs.craft_cushion("G_ch", control.tf([1.0], [1.0])), "python-control"),
-    ],
-)
-def test_heave_and_control_system_bad_input(call, match: str) -> None:
-    with pytest.raises(ValueError, match=match):
-        call()
-
-
-def test_froude_exponents() -> None:
-    e = chv.froude_exponents()
-    assert (e["required"], e["actual"], e["error"]) == (-2, -3, 1)
-    assert chv.froude_exponents(atmosphere_scaled=True)["error"] == 0
-
-
-def test_interconnection_closes_the_inner_loop() -> None:
-    open_loop, closed = ch2.inner_loop(0.0), ch2.inner_loop(10.0)
-    k = ch2.static_gains()["dP_c/dalpha"]
-    g_open = float(np.real(control.dcgain(open_loop))[2, 0])
-    g_closed = float(np.real(control.dcgain(closed))[2, 0])
-    assert g_open == pytest.approx(k)
-    assert g_closed == pytest.approx(k / (1 + 10.0 * k), rel=1e-6)
-    full = ch2.system(10.0, 0.0)
-    assert full.input_labels == ["d", "h_w"] and "accel" in full.output_labels
-
-
-def test_cushion_volume_readings() -> None:
-    v = appF.volumes()
-    assert v["Eq 7.10, A_e measured, F.1"] == pytest.approx(0.2206, abs=2e-4)
-    assert v["geometric + plenum and loop (Table B)"] == pytest.approx(0.2174, abs=1e-4)
 
 
 # --------------------------------------------------------------------------- Chapters 4, 10

@@ -1,31 +1,22 @@
-"""Chaotic quantities of the Chapter 3 and Appendix E pages, checked with tolerances (their cells are not compared).
+"""Tests of hoverlib.chapters.appE (Appendix E): the Powell studies and the Monte Carlo of the searches.
 
-Evaluation and stage counts of a search move with a platform's last bits, so the pages
-show them in cells excluded from nbval (``tests/nbval_exclusions.csv``). Here they are
-checked within a factor of two of the values measured when the pages were written (on
-x86-64 with numpy's AVX2 kernels and with them disabled).
+Evaluation and stage counts of a search move with a platform's last bits, so the page
+shows them in cells excluded from nbval (``tests/nbval_exclusions.csv``). Here they are
+checked within a factor of two of the values measured when the page was written (on
+x86-64 with numpy's AVX2 kernels and with them disabled), or with tolerances.
 """
 
 from __future__ import annotations
 
 import pytest
 
-from hoverlib.chapters import appE, ch3
+from hoverlib.chapters import appE
+
+INPUTS = appE.Inputs.build()
 
 
 def _within(n: float, ref: float, factor: float = 2.0) -> bool:
     return ref / factor <= n <= ref * factor
-
-
-COUNTS = [("powell", 3100), ("dfp", 6200), ("least_squares", 54), ("powell_thesis", 890)]
-
-
-@pytest.mark.parametrize("method, ref", COUNTS)
-def test_chapter_3_evaluation_counts_within_a_factor(method: str, ref: int) -> None:
-    tab = ch3.method_table()
-    assert _within(tab.loc[method, "evaluations"], ref), tab
-    assert tab.loc[method, "converged"]
-    assert tab["cost"].max() <= tab["cost"].min() * (1 + 1e-6)  # every search reaches the same minimum
 
 
 def test_powell_step3_scaling_counts() -> None:
@@ -56,8 +47,8 @@ def test_powell_comparison_counts(problem: str, method: str, ref: int) -> None:
 
 
 def test_monte_carlo_summary_within_tolerances() -> None:
-    mc = appE.page_monte_carlo()
-    budget = 1000
+    mc = appE.page_monte_carlo(INPUTS)
+    budget = INPUTS.monte_carlo_budget
     g = mc.groupby(["system", "method"])
     assert g.success.sum()[("flat plate", "least_squares")] == 8
     assert g.success.sum()[("flat plate", "powell")] >= 7 and g.success.sum()[("flat plate", "dfp")] >= 7

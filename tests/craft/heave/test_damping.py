@@ -1,7 +1,8 @@
-"""Tests of the height-loss mechanism of §§7.1.2 and 7.1.4: heave.nonlinear_heave with the loop, height_loss."""
+"""Tests of hoverlib.craft.heave.damping: the direction-dependent damping of Eqs 7.6-7.8 and the loss of height."""
 
 from __future__ import annotations
 
+import control
 import numpy as np
 import pytest
 
@@ -13,6 +14,61 @@ C_MEAN = 10.92
 
 def _pair(ratio: float, c_mean: float = C_MEAN) -> tuple[float, float]:
     return 2 * c_mean * ratio / (ratio + 1), 2 * c_mean / (ratio + 1)
+
+
+def test_damping_pair_has_the_ratio_and_the_mean() -> None:
+    cr, cd = heave.damping_pair(2.0)
+    assert cr / cd == pytest.approx(2.0) and (cr + cd) / 2 == pytest.approx(10.92)
+    assert heave.damping_pair(3.0, 5.0) == pytest.approx(_pair(3.0, 5.0), rel=1e-15)
+    with pytest.raises(ValueError, match="C_rise"):
+        heave.damping_pair(0.5)
+
+
+def test_linear_damping_equals_python_control() -> None:
+    t = np.linspace(0, 1, 501)
+    wn, c = 26.0, heave.damping_factor(0.22, 26.0)
+    r = heave.nonlinear_heave(t, 1.0, wn=wn, c_rise=c, c_drop=c)
+    # release from x0 = 1 at rest: X(s) = (s + c) / (s^2 + c s + wn^2)
+    _, y = control.impulse_response(control.tf([1, c], [1, c, wn**2]), t)
+    np.testing.assert_allclose(r.x, y, atol=1e-7)
+    np.testing.assert_allclose(r.xddot, -c * r.xdot - wn**2 * r.x)
+
+
+def test_first_swing_follows_its_own_damping() -> None:
+    """Released below equilibrium: the first swing (rising) is the linear C_rise solution."""
+    wn, zr, zd = 26.0, 0.29, 0.15
+    t = np.linspace(0, 0.6, 1201)
+    r = heave.nonlinear_heave(t, -1.0, wn=wn, c_rise=2 * zr * wn, c_drop=2 * zd * wn)
+    wd = wn * np.sqrt(1 - zr**2)
+    # hand calculation: first velocity reversal at pi / w_d, overshoot exp(-zeta pi / sqrt(1-zeta^2))
+    assert r.switch_times[0] == pytest.approx(np.pi / wd, rel=1e-6)
+    x1 = np.exp(-zr * np.pi / np.sqrt(1 - zr**2))
+    i = np.argmax(r.x)
+    assert r.x[i] == pytest.approx(x1, rel=2e-3)
+    # second swing (dropping) decays with zeta_drop: next minimum -x1 * exp(-zd pi / sqrt(1-zd^2))
+    assert r.switch_times[1] - r.switch_times[0] == pytest.approx(np.pi / (wn * np.sqrt(1 - zd**2)), rel=1e-6)
+    after = t > r.switch_times[0]
+    x2 = -x1 * np.exp(-zd * np.pi / np.sqrt(1 - zd**2))
+    assert r.x[after].min() == pytest.approx(x2, rel=2e-3)
+
+
+def test_nonlinear_heave_is_homogeneous_and_loses_height_under_forcing() -> None:
+    t = np.linspace(0, 0.5, 251)
+    kw = dict(wn=26.0, c_rise=15.0, c_drop=8.0)
+    a = heave.nonlinear_heave(t, -1.0, **kw)
+    b = heave.nonlinear_heave(t, -3.0, **kw)
+    np.testing.assert_allclose(3 * a.x, b.x, atol=1e-8)
+    # periodic forcing with C_rise > C_drop: mean displacement drops (loss of hover height, 7.1.2)
+    t = np.linspace(0, 4, 2001)
+    f = heave.nonlinear_heave(t, 0.0, forcing=lambda s: 300 * np.sin(20 * s), **kw)
+    assert np.mean(f.x[t > 2]) < 0
+
+
+def test_nonlinear_heave_bad_input() -> None:
+    with pytest.raises(ValueError, match="increasing"):
+        heave.nonlinear_heave(np.array([0.0, 0.0, 1.0]), 1.0, wn=1, c_rise=1, c_drop=1)
+    with pytest.raises(ValueError, match="wn > 0"):
+        heave.nonlinear_heave(np.linspace(0, 1, 5), 1.0, wn=0, c_rise=1, c_drop=1)
 
 
 @pytest.mark.parametrize(("gain", "lag"), [(0.0, None), (1.2, None), (1.175, 10.5), (0.5, 25.0)])
@@ -102,6 +158,8 @@ def test_nonlinear_heave_loop_without_lag_is_added_mass() -> None:
         ({"c_rise": -1.0}, "damping"),
     ],
 )
+
+
 def test_nonlinear_heave_bad_loop_input(kw: dict, match: str) -> None:
     args = {"wn": WN, "c_rise": 10.0, "c_drop": 5.0} | kw
     with pytest.raises(ValueError, match=match):
@@ -111,11 +169,6 @@ def test_nonlinear_heave_bad_loop_input(kw: dict, match: str) -> None:
 @pytest.mark.parametrize(
     ("func", "args", "kw", "match"),
     [
-        (heave.sinusoidal_ground, (0.0, 10.0), {}, "amplitude"),
-        (heave.sinusoidal_ground, (1.0, -10.0), {}, "omega_e"),
-        (heave.sinusoidal_ground, (float("nan"), 10.0), {}, "amplitude"),
-        (heave.encounter_frequency, (0.0,), {}, "positive"),
-        (heave.encounter_frequency, (25.0, -10.0), {}, "positive"),
         (heave.height_loss, (0.0,), {"wn": WN, "c_rise": 10.0, "c_drop": 5.0}, "omega_e"),
         (heave.height_loss, (10.0,), {"wn": WN, "c_rise": 10.0, "c_drop": 5.0, "amplitude": -1.0}, "amplitude"),
         (heave.height_loss, (10.0,), {"wn": WN, "c_rise": 10.0, "c_drop": 5.0, "periods": 0}, "periods"),
@@ -125,22 +178,10 @@ def test_nonlinear_heave_bad_loop_input(kw: dict, match: str) -> None:
         (heave.relative_motion, ([10.0, -1.0],), {"wn": WN, "c": 10.0}, "omega_e"),
         (heave.height_loss_harmonic, (10.0,), {"wn": WN, "c_rise": 10.0, "c_drop": 5.0, "amplitude": 0.0}, "amplitude"),
         (heave.height_loss_harmonic, (10.0,), {"wn": WN, "c_rise": float("inf"), "c_drop": 5.0}, "finite"),
-        (heave.wave_run, (heave.wave_acceleration(), 0.0), {}, "speed"),
-        (heave.wave_run, (heave.wave_acceleration(), 25.0), {"fs_hz": 0.0}, "fs_hz"),
-        (heave.rms_reduction, (heave.wave_acceleration(), heave.wave_acceleration(), [25.0, -1.0]), {}, "speed"),
     ],
 )
-def test_height_loss_and_wave_bad_input(func, args, kw, match: str) -> None:
+
+
+def test_height_loss_bad_input(func, args, kw, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         func(*args, **kw)
-
-
-def test_rms_reduction_of_a_system_against_itself_is_zero_and_long_runs_tend_to_steady_state() -> None:
-    g = heave.wave_acceleration()
-    np.testing.assert_allclose(heave.rms_reduction(g, g, [10.0, 40.0]), 0.0, atol=1e-12)
-    cl = heave.closed_loop(heave.flat_plate_plant(), gain=1.0, lag_pole=10.0, disturbance=g)
-    v = 40.0
-    w = heave.encounter_frequency(v)
-    steady = 1 - abs(complex(cl(1j * w))) / abs(complex(g(1j * w)))
-    run = heave.rms_reduction(cl, g, [v], n_waves=40)[0]
-    assert run == pytest.approx(steady, abs=0.02)

@@ -140,3 +140,12 @@ def test_bad_arguments(call, match) -> None:
 def test_unknown_trace_is_a_key_error() -> None:
     with pytest.raises(KeyError, match="no trace"):
         S.surrogate_g_alpha_random().input_of("p_cushion")
+
+
+def test_surrogate_closed_loop_model_is_the_series_lag_reading() -> None:
+    """The Chapter 7 surrogate of Fig 7.11 simulates 10/(s+10) (14s+380)/(s^2+14s+380)."""
+    e = S.surrogate_waves_10ft("closed_loop", noise=0.0)
+    g = e.true_model["height"]
+    ref = control.tf([10.0], [1.0, 10.0]) * control.tf([14.0, 380.0], [1.0, 14.0, 380.0])
+    s = np.array([1j, 10j, 30j, 2.0 + 5j])
+    np.testing.assert_allclose([complex(g(x)) for x in s], [complex(ref(x)) for x in s], rtol=1e-13)

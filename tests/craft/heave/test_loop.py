@@ -1,4 +1,4 @@
-"""Tests of the loop of Fig 7.10: heave.closed_loop, loop_transfer, closed_loop_poles, nearest_gain."""
+"""Tests of hoverlib.craft.heave.loop (Fig 7.10): closed_loop, loop_transfer, closed_loop_poles, nearest_gain."""
 
 from __future__ import annotations
 
@@ -51,6 +51,8 @@ def test_gain_zero_leaves_the_plant(feedback: str, lag_in_loop: bool) -> None:
         ("displacement", lambda k: [1, A1, A0 + k]),  # K adds stiffness
     ],
 )
+
+
 def test_no_lag_characteristic_polynomials(feedback: str, char) -> None:
     for k in (0.3, 2.0, 25.0):
         g = heave.closed_loop(P, feedback=feedback, gain=k)
@@ -174,6 +176,8 @@ BAD_LOOP_ARGS = [
 
 @pytest.mark.parametrize(("kw", "match"), [*BAD_LOOP_ARGS, ({"gain": float("nan")}, "gain"),
                                            ({"gain": float("inf")}, "gain"), ({"gain": None}, "gain")])  # fmt: skip
+
+
 def test_closed_loop_bad_input(kw: dict, match: str) -> None:
     args = {"gain": 1.0, "lag_pole": 10.0} | kw
     with pytest.raises(ValueError, match=match):
@@ -190,6 +194,8 @@ def test_closed_loop_bad_input(kw: dict, match: str) -> None:
         (control.tf([1.0, 0.0, 0.0, 1.0], [1.0, 1.0]), "plant is not proper"),
     ],
 )
+
+
 def test_bad_plants(plant, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         heave.closed_loop(plant, gain=1.0)
@@ -225,17 +231,8 @@ def test_loop_transfer_and_poles_bad_input(kw: dict, match: str) -> None:
         *[([-1.0], kw, m) for kw, m in BAD_LOOP_ARGS],
     ],
 )
+
+
 def test_nearest_gain_bad_input(target, kw: dict, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         heave.nearest_gain(P, target, **kw)
-
-
-def test_surrogate_closed_loop_model_is_the_series_lag_reading() -> None:
-    """The Chapter 7 surrogate of Fig 7.11 simulates 10/(s+10) (14s+380)/(s^2+14s+380), as before."""
-    from hoverlib.craft import surrogate
-
-    e = surrogate.surrogate_waves_10ft("closed_loop", noise=0.0)
-    g = e.true_model["height"]
-    ref = control.tf([10.0], [1.0, 10.0]) * control.tf([14.0, 380.0], [1.0, 14.0, 380.0])
-    np.testing.assert_allclose(_den(g), _den(ref), rtol=1e-14)
-    np.testing.assert_allclose(np.asarray(g.num[0][0], float), np.asarray(ref.num[0][0], float), rtol=1e-14)

@@ -1,0 +1,48 @@
+"""Tests of hoverlib.chapters.appA (Appendix A): the lumped inner-loop model under the page's inputs."""
+
+from __future__ import annotations
+
+import pytest
+
+from hoverlib.chapters import appA
+from hoverlib.craft import lumped_parameter as lp
+
+INPUTS = appA.Inputs.build()
+
+
+def test_app_a_readings_and_the_inputs() -> None:
+    assert appA.model(INPUTS).rise_time < appA.model(INPUTS, "gauge").rise_time
+    assert appA.model(INPUTS.replace(wall_compliance_ratio=10.0)).rise_time > 0.0056
+    assert appA.model(INPUTS) == lp.appendix_a_model(
+        air_temperature_c=INPUTS.air_temperature_c, wall_compliance_ratio=INPUTS.wall_compliance_ratio
+    )
+    warm = appA.model(INPUTS.replace(air_temperature_c=40.0))
+    assert warm.L_h < appA.model(INPUTS).L_h  # thinner air, less inertance
+    with pytest.raises(ValueError, match="reading"):
+        appA.model(INPUTS, "relative")
+
+
+def test_readings_table_ratio_is_the_identified_over_the_model() -> None:
+    t = appA.readings_table(INPUTS)
+    assert t.loc["Eq A8 with absolute pressure", "identified / model"] == pytest.approx(
+        lp.identified_rise_time() / appA.model(INPUTS).rise_time, rel=1e-15
+    )
+
+
+def test_the_page_registers_only_its_own_rows() -> None:
+    """The Chapter 7 ratios against this model are Chapter 7's rows (rebuilt there at rigid walls, ISA air)."""
+    assert appA.LEDGER.registered_ids() == sorted(appA.LEDGER.ids())
+    assert all(r.startswith("appA.") for r in appA.LEDGER.registered_ids())
+
+
+def test_wall_modulus_required_matches_the_identified_response() -> None:
+    beta = appA.beta_el_required(INPUTS)
+    p_f, p_c = lp.operating_point()
+    ratio = lp.air_bulk_modulus(p_f, p_c, p_atm_pa=101325.0) / beta
+    slowed = appA.model(INPUTS.replace(wall_compliance_ratio=ratio))
+    assert slowed.rise_time == pytest.approx(lp.identified_rise_time(), rel=1e-6)
+
+
+def test_dimension_table_flags_only_a4() -> None:
+    t = appA.dimension_table()
+    assert list(t.index[~t["consistent"]]) == ["A4 as printed"]

@@ -1,0 +1,43 @@
+"""Tests of hoverlib.chapters.appC (Appendix C): the wave factors and the static heave stiffness."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hoverlib.chapters import appC
+
+INPUTS = appC.Inputs.build()
+
+
+def test_wave_factor_rows_are_the_table() -> None:
+    """Over 10 ft waves the factors lie between 0 and 1 (1 is the long-wave limit); the 3.3 ft waves reduce them."""
+    t = appC.wave_factor_table()
+    long, short = t.iloc[0], t.iloc[1]
+    assert 0 < long["C_hw1 / perimeter"] < 1 and 0 < long["C_hw2 / (L B_c)"] < 1
+    assert short["C_hw2 / (L B_c)"] < long["C_hw2 / (L B_c)"]
+    assert appC.LEDGER.rebuild("appC.C_hw2_ratio.10ft") == long["C_hw2 / (L B_c)"]
+    assert appC.LEDGER.rebuild("appC.C_hw1_ratio.3_3ft") == short["C_hw1 / perimeter"]
+
+
+def test_static_stiffness_is_the_slope_at_the_input_angle() -> None:
+    k, sk = appC.static_stiffness(INPUTS)
+    assert k > 0 and 0 < sk < k
+    at_10 = appC.static_stiffness(INPUTS.replace(static_blade_angle_deg=10.0))[0]
+    assert appC.static_table(INPUTS).loc["α = 10°", "k (kN/m)"] == pytest.approx(at_10 / 1e3, rel=1e-12)
+
+
+def test_natural_frequency_scales_with_the_input_mass() -> None:
+    w, _ = appC.static_wn(INPUTS)
+    w2, _ = appC.static_wn(INPUTS.replace(craft_mass_kg=INPUTS.craft_mass_kg / 4))
+    assert w2 == pytest.approx(2 * w, rel=1e-12)
+    assert w == pytest.approx(math.sqrt(appC.static_stiffness(INPUTS)[0] / INPUTS.craft_mass_kg), rel=1e-15)
+    local = appC.local_static_wn(INPUTS.replace(craft_mass_kg=INPUTS.craft_mass_kg / 4))
+    np.testing.assert_allclose(local.to_numpy(), 2 * appC.local_static_wn(INPUTS).to_numpy(), rtol=1e-12)
+
+
+def test_lift_at_a_printed_angle_is_the_table() -> None:
+    d = appC.lift_at(10.0)
+    assert len(d) == 12 and d["h_n_cm"].is_monotonic_increasing

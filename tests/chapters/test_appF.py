@@ -1,0 +1,39 @@
+"""Tests of hoverlib.chapters.appF (Appendix F): Eq 7.10 mapped onto C_B, R, G, and the cushion volumes."""
+
+from __future__ import annotations
+
+import pytest
+
+from hoverlib.chapters import appF
+from hoverlib.craft import static
+
+INPUTS = appF.Inputs.build()
+
+
+def test_cushion_volume_readings() -> None:
+    v = appF.volumes(INPUTS)
+    assert v["Eq 7.10, A_e measured, F.1"] == pytest.approx(0.2206, abs=2e-4)
+    assert v["geometric + plenum and loop (Table B)"] == pytest.approx(0.2174, abs=1e-4)
+
+
+def test_area_readings_are_the_input_and_the_table_5_1_slope() -> None:
+    assert appF.parameters_7_10(INPUTS).area_m2 == INPUTS.effective_area_m2
+    assert appF.parameters_7_10(INPUTS, "lift slope").area_m2 == static.pooled_effective_area().area_m2
+
+
+def test_inputs_reach_the_rows() -> None:
+    """In the F.1 form C_B A_e^2 / m is fixed by Eq 7.10: C_B scales as m / A_e^2."""
+    heavier = INPUTS.replace(craft_mass_kg=2 * INPUTS.craft_mass_kg)
+    assert appF.LEDGER.rebuild("appF.eq7_10.C_B", heavier) == pytest.approx(
+        2 * appF.LEDGER.rebuild("appF.eq7_10.C_B", INPUTS), rel=1e-12
+    )
+    wider = INPUTS.replace(effective_area_m2=1.2)
+    assert appF.volumes(wider)["geometric: A_e x 8.89 cm"] == pytest.approx(
+        appF.volumes(INPUTS)["geometric: A_e x 8.89 cm"] * 1.2 / INPUTS.effective_area_m2, rel=1e-12
+    )
+
+
+@pytest.mark.parametrize(("args", "match"), [(("estimated",), "reading"), (("measured", "7.8"), "form")])
+def test_parameters_7_10_bad_reading(args: tuple, match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        appF.parameters_7_10(INPUTS, *args)

@@ -1,0 +1,41 @@
+"""Tests of hoverlib.chapters.ch3 (Chapter 3): the searches on a surrogate Eq 7.1 record.
+
+Evaluation counts of a search move with a platform's last bits, so the page shows them in a
+cell excluded from nbval (``tests/nbval_exclusions.csv``). Here they are checked within a
+factor of two of the values measured when the page was written (on x86-64 with numpy's
+AVX2 kernels and with them disabled).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hoverlib.chapters import ch3
+
+INPUTS = ch3.Inputs.build()
+
+
+def _within(n: float, ref: float, factor: float = 2.0) -> bool:
+    return ref / factor <= n <= ref * factor
+
+
+COUNTS = [("powell", 3100), ("dfp", 6200), ("least_squares", 54), ("powell_thesis", 890)]
+
+
+@pytest.mark.parametrize("method, ref", COUNTS)
+def test_chapter_3_evaluation_counts_within_a_factor(method: str, ref: int) -> None:
+    tab = ch3.method_table(INPUTS)
+    assert _within(tab.loc[method, "evaluations"], ref), tab
+    assert tab.loc[method, "converged"]
+    assert tab["cost"].max() <= tab["cost"].min() * (1 + 1e-6)  # every search reaches the same minimum
+
+
+def test_demo_record_follows_the_inputs() -> None:
+    """The seed and the noise level of the surrogate record are the page's inputs."""
+    e = ch3.demo_experiment(INPUTS)
+    assert e.surrogate and e.noise == INPUTS.surrogate_noise
+    other = ch3.demo_experiment(INPUTS.replace(identification_seed=INPUTS.identification_seed + 1))
+    assert not np.allclose(other.y, e.y)
+    quiet = ch3.demo_experiment(INPUTS.replace(surrogate_noise=0.0))
+    np.testing.assert_array_equal(quiet.y, quiet.clean["y"])

@@ -1,0 +1,51 @@
+"""Tests of hoverlib.craft.compressible_heave: Appendix C's derivation, F.1 and Eq 7.9 inverted, Froude scaling."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from hoverlib.craft import compressible_heave as chv
+from hoverlib.thesis import models
+
+
+def test_derived_c26_is_f1_in_the_long_wave_limit() -> None:
+    eq = chv.f1_from_c26()
+    assert eq["difference"] == 0
+    L, B_c = chv.SYMBOLS["L"], chv.SYMBOLS["B_c"]
+    assert sp.simplify(eq["C_hw1_long_wave"] - 2 * (L + B_c)) == 0
+    assert sp.simplify(eq["C_hw2_long_wave"] - L * B_c) == 0
+
+
+def test_misprints_are_found_where_the_errata_say() -> None:
+    m = chv.misprints()
+    assert set(m.index[~m["agree"]]) == {"C13", "C23", "C15-C17", "C26, s^2"}
+
+
+def test_physical_parameters_invert_eq_7_9() -> None:
+    p = chv.physical_parameters(models.C_7_10, 1.039, 69.4)
+    den = [1.0, -p.C_B * p.R, p.C_B * 1.039**2 / 69.4, p.C_B * 1.039 * p.G / 69.4]
+    np.testing.assert_allclose(den, models.C_7_10, rtol=1e-12)
+
+
+def test_froude_exponents() -> None:
+    e = chv.froude_exponents()
+    assert (e["required"], e["actual"], e["error"]) == (-2, -3, 1)
+    assert chv.froude_exponents(atmosphere_scaled=True)["error"] == 0
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: chv.physical_parameters([1.0, 2.0, 3.0], 1.0, 1.0), "cubic"),
+        (lambda: chv.physical_parameters([1.0, 2.0, -3.0, 4.0], 1.0, 1.0), "positive"),
+        (lambda: chv.physical_parameters(models.C_7_10, 0.0, 1.0), "area_m2"),
+        (lambda: chv.physical_parameters(models.C_7_10, 1.0, 1.0, form="7.11"), "form"),
+        (lambda: chv.wave_factors(1.4, 0.7, -3.0), "wavelength_m"),
+        (lambda: chv.cushion_volume(0.0, 1e3, 1e5), "c_b"),
+    ],
+)
+def test_compressible_heave_bad_input(call, match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        call()
