@@ -221,8 +221,9 @@ for _trace, _tag in {"height": "fig7_7a", "p_cushion": "fig7_7b", "acceleration"
                                                 _truth("fig7_7", _trace))  # fmt: skip
 
 
-#: The rows of Eqs 7.2, 7.3 and 7.10 that the ledger judges *not identifiable* from the described
-#: experiments at the page's noise (their Cramér-Rao relative s.d. exceeds :data:`IDENTIFIABLE_RSD`).
+#: The not-identifiable rows the page tabulates and draws (:func:`identifiability`): the rows of Eqs 7.2,
+#: 7.3 and 7.10 whose Cramér-Rao relative s.d. at the page's noise exceeds :data:`IDENTIFIABLE_RSD`, in
+#: ledger order; the ledger judges one more so, ``ch7.eq7_2.zero_quad_s``, which the page leaves out.
 NOT_IDENTIFIABLE = [
     "ch7.eq7_2.zero_real",
     "ch7.eq7_2.zero_quad_const",
