@@ -5,10 +5,11 @@ Rows, in four groups:
 ``response``
     every method of ``benchmarks/bench_lti.py`` (hoverlib.lti against
     python-control on Eq 7.1; its own table, written to
-    ``benchmarks/results/bench_lti.csv`` as before, which Appendix D shows);
+    ``benchmarks/results/bench_lti.csv``, which Appendix D shows);
 ``fit``
-    each identification fit of Chapter 7 (``hoverlib.chapters.ch7.fit(name, ...)``),
-    its surrogate experiment built beforehand, so the time is the fit's alone;
+    each identification fit of Chapter 7 (``hoverlib.chapters.ch7.fit(inputs, name, ...)``
+    at the page's default inputs), its surrogate experiment built beforehand, so the
+    time is the fit's alone;
 ``notebook``
     each notebook of ``book/`` executed top to bottom in a fresh kernel (on a
     copy; the stored outputs are not touched);
@@ -80,7 +81,7 @@ def responses(quick: bool) -> list[dict[str, object]]:
     return rows
 
 
-#: the Chapter 7 fits, as ``hoverlib.chapters.ch7.fit(name, *args)`` calls (core's dispatcher)
+#: the Chapter 7 fits, as the arguments after the inputs of ``hoverlib.chapters.ch7.fit(inputs, name, *args)``
 FITS = [
     ("fig7_2",),
     ("fig7_3",),
@@ -102,18 +103,19 @@ def fits(quick: bool) -> list[dict[str, object]]:
 
     fit = getattr(ch7, "fit", None)
     if fit is None or not hasattr(fit, "cache_clear"):
-        return [_row("fit", "hoverlib.chapters.ch7.fit(name, ...) not found", 0.0, "update benchmarks/run.py")]
+        return [_row("fit", "hoverlib.chapters.ch7.fit(inputs, name, ...) not found", 0.0, "update benchmarks/run.py")]
+    inputs = ch7.Inputs.build()
     rows = []
     for call in FITS[2:3] if quick else FITS:
         name = f"ch7.fit{call!r}".replace(",)", ")")
         try:
-            fit(*call)  # builds (and caches) the surrogate experiment
+            fit(inputs, *call)  # builds (and caches) the surrogate experiment
         except KeyError as exc:
             rows.append(_row("fit", name, 0.0, f"not timed: {exc}"))
             continue
         fit.cache_clear()  # the fit again, its experiment still cached
         t0 = time.perf_counter()
-        res = fit(*call)
+        res = fit(inputs, *call)
         dt = time.perf_counter() - t0
         nfev = getattr(res, "nfev", None)
         rows.append(_row("fit", name, dt, f"{nfev} cost evaluations" if nfev else ""))
