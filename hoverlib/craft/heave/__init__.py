@@ -7,7 +7,8 @@ This package gathers the public names of five modules, one idea each, so that
     the identified heave models with the numerators their structures imply
     (Eq 7.9 in the F.1 form, :func:`third_order_heave`; the flat plate of Eqs 7.4 /
     7.11, :func:`flat_plate_heave`), the split of Eq 7.12 (:data:`LAG_7_12`,
-    :data:`QUADRATIC_7_12`), and the plant and disturbance of Fig 7.10
+    :data:`QUADRATIC_7_12`, the series reading :func:`series_lag_7_12`), the pairs of
+    Eqs 7.11-7.12 (:data:`WN_7_11`, :data:`DAMPING_7_12`, :data:`WN_7_12`), and the plant and disturbance of Fig 7.10
     (:func:`flat_plate_plant`, :func:`wave_acceleration`);
 :mod:`hoverlib.craft.heave.loop`
     the loop of Fig 7.10, the book's one loop builder (:func:`closed_loop`), its loop

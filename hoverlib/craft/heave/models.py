@@ -21,7 +21,7 @@ the model structures the thesis states:
   *series* ``p/(s+p) * (b_1 s + b_0)/(s^2 + b_1 s + b_0)`` with
   ``C(s) = (s+p)(s^2+b_1 s+b_0)``: :func:`hoverlib.craft.heave.loop.closed_loop` with
   gain 0 and the lag outside the loop around ``flat_plate_heave(QUADRATIC_7_12)``
-  (:data:`LAG_7_12`, :data:`QUADRATIC_7_12`).
+  (:data:`LAG_7_12`, :data:`QUADRATIC_7_12`): :func:`series_lag_7_12`.
 
 The loop of Fig 7.10 (:mod:`hoverlib.craft.heave.loop`) closes around the flat-plate
 plant from blade-angle demand to heave acceleration (:func:`flat_plate_plant`,
