@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-SLOW = pytest.mark.skipif(os.environ.get("HOVERLIB_SLOW", "") in ("", "0"), reason="slow: set HOVERLIB_SLOW=1 (CI does)")
+SLOW = pytest.mark.skipif(os.environ.get("HOVERLIB_SLOW", "") in ("", "0"), reason="slow: HOVERLIB_SLOW=1 (CI)")
 
 
 def _pyproject() -> dict:

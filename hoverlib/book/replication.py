@@ -88,7 +88,7 @@ def _judge(table: pd.DataFrame) -> tuple[pd.DataFrame, list[str]]:
     cards, failures = [], []
     for prefix, ids in groups.items():
         try:
-            card, fails = page_of(ids[0]).card(ids)
+            card, fails = page_of(ids[0]).card(ids, table=table)
         except KeyError:  # no page holds the prefix: every row fails
             rows = table[table["id"].isin(ids)]
             nan = math.nan

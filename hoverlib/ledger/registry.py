@@ -150,17 +150,21 @@ class Chapter:
             raise TypeError(f"page {self.prefix!r} needs {self.inputs.__qualname__}, got {type(inputs).__name__}")
         return inputs
 
-    def card(self, ids: Iterable[str] | None = None, inputs: Any = None) -> tuple[pd.DataFrame, list[str]]:
+    def card(
+        self, ids: Iterable[str] | None = None, inputs: Any = None, *, table: pd.DataFrame | None = None
+    ) -> tuple[pd.DataFrame, list[str]]:
         """Rebuild and judge the page's rows (or ``ids``) from ``inputs``: the scorecard rows and the failures.
 
-        A row without a rebuild function, and a rebuild that raises, are failures.
+        The rows are read from ``table`` (a ledger, :func:`hoverlib.ledger.load_ledger`;
+        default the shipped one). A row without a rebuild function, and a rebuild that
+        raises, are failures.
 
         Raises
         ------
         KeyError
             For an id that is not in the ledger.
         """
-        led = _ledger().set_index("id", drop=False)
+        led = (_ledger() if table is None else table).set_index("id", drop=False)
         ids = self.ids() if ids is None else list(ids)
         unknown = [r for r in ids if r not in led.index]
         if unknown:
