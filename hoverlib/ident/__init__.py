@@ -23,7 +23,10 @@ from the Jacobian at the optimum.
 """
 
 from hoverlib.ident.chain import ChainFitResult, fit_chain
-from hoverlib.ident.fit import METHODS, FitResult, UnstableDataWarning, cost, fit_tf, multi_trace_cost
+from hoverlib.ident.costs import cost, multi_trace_cost
+from hoverlib.ident.fit import FitResult, UnstableDataWarning, fit_tf
+from hoverlib.ident.problem import METHODS
+from hoverlib.ident.summary import FitSummary
 from hoverlib.ident.uncertainty import Estimate, delta_method
 
 __all__ = [
@@ -35,6 +38,7 @@ __all__ = [
     "delta_method",
     "FitResult",
     "fit_tf",
+    "FitSummary",
     "ChainFitResult",
     "fit_chain",
 ]

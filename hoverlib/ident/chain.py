@@ -10,6 +10,7 @@ and returns the same fields, with the block models and their covariance.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -18,18 +19,13 @@ import control
 import numpy as np
 
 from hoverlib import lti
+from hoverlib.ident.costs import check_trace_weights
 from hoverlib.ident.experiment import Experiment
-from hoverlib.ident.fit import (
-    Trace,
-    check_data,
-    check_method,
-    check_samples,
-    check_trace_weights,
-    minimise,
-    resolve_holds,
-)
+from hoverlib.ident.fit import UnstableDataWarning
 from hoverlib.ident.parametrisation import Parametrisation, check_orders
+from hoverlib.ident.problem import Trace, check_data, check_method, check_samples, minimise, resolve_holds
 from hoverlib.ident.start_estimate import stabilise, start_estimate
+from hoverlib.ident.summary import FitSummary, model_quantities, summarise
 from hoverlib.ident.uncertainty import Estimate, covariance, cramer_rao_cov, delta_method
 from hoverlib.lti.factors import ZPK
 
@@ -111,27 +107,75 @@ class ChainFitResult:
             noise_sd = [self.experiment.noise_sd[k] for k in self.outputs_of if k is not None]
         return Estimate(xt, cramer_rao_cov(predict, self._traces, xt, noise_sd), model_at)
 
-    def plot(self, *, ax=None, title: str | None = None):
+    def block_name(self, b: int) -> str:
+        """``"G_<b+1>"``, with the trace recorded after block ``b`` if any (``"G_2 (p_L)"``)."""
+        k = self.outputs_of[b] if b < len(self.outputs_of) else None
+        return f"G_{b + 1}" + (f" ({k})" if k is not None else "")
+
+    @property
+    def names(self) -> list[str]:
+        """The name of each entry of :attr:`x`: the block, then its parameter (``"G_2 (p_L): ln zeta_1"``)."""
+        return [f"{self.block_name(b)}: {n}" for b in sorted(self.parametrisations)
+                for n in self.parametrisations[b].names()]  # fmt: skip
+
+    def summary(self, level: float = 0.95) -> FitSummary:
+        """Each identified block in its user's terms, with s.d. and confidence intervals (as :meth:`FitResult.summary`).
+
+        The quantities of every unknown block (DC gain, real poles and zeros, ``omega_n`` and
+        ``zeta`` of each pair), named after the block; the known blocks are not estimated.
+        """
+        unknown = sorted(self.parametrisations)
+
+        def quantities(blocks: list) -> dict:
+            out: dict = {}
+            for b in unknown:
+                out.update(model_quantities(ZPK(*blocks[b]), prefix=f"{self.block_name(b)}: "))
+            return out
+
+        return summarise(self.estimate, quantities, self.names, level=level, success=self.success,
+                         message=self.message)  # fmt: skip
+
+    def residuals(self) -> list[np.ndarray]:
+        """Measured minus model output after each recorded block (Eq 3.9)."""
+        names = [k for k in self.outputs_of if k is not None]
+        return [self.experiment.traces[k] - ym for k, ym in zip(names, self.outputs(), strict=True)]
+
+    def plot(self, *, ax=None, title: str | None = None, residuals: bool = False):
         """The recorded traces (markers) and the identified chain's outputs (lines) on one axis.
 
         Each trace has its own marker and line style, so that the figure reads in greyscale.
+        With ``residuals=True`` a second axis below shows each trace's residual (measured
+        minus model, Eq 3.9); ``ax`` is then a pair of axes, and the pair is returned.
         """
         import matplotlib.pyplot as plt
 
         if ax is None:
-            _, ax = plt.subplots(figsize=(8, 4))
+            if residuals:
+                _, ax = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+            else:
+                _, ax = plt.subplots(figsize=(8, 4))
+        main, res_ax = (ax[0], ax[1]) if residuals else (ax, None)
         e = self.experiment
         names = [k for k in self.outputs_of if k is not None]
         marks, styles = ".x+12", ["-", "--", "-.", ":", (0, (5, 1))]  # each trace its own: readable in greyscale
         for i, (k, ym) in enumerate(zip(names, self.outputs(), strict=True)):
             kind = "surrogate record" if e.surrogate else "record"
-            ax.plot(e.t, e.traces[k], marks[i % len(marks)], ms=2 if i == 0 else 3, markevery=1 if i == 0 else 5,
-                    color=f"C{i}", alpha=0.5, label=f"{k}, {kind}")  # fmt: skip
-            ax.plot(e.t, ym, ls=styles[i % len(styles)], lw=1.2, color=f"C{i}", label=f"{k}, identified chain")
-        ax.set_xlabel("time t (s)")
-        ax.legend(fontsize=7, loc="best")
+            main.plot(e.t, e.traces[k], marks[i % len(marks)], ms=2 if i == 0 else 3, markevery=1 if i == 0 else 5,
+                      color=f"C{i}", alpha=0.5, label=f"{k}, {kind}")  # fmt: skip
+            main.plot(e.t, ym, ls=styles[i % len(styles)], lw=1.2, color=f"C{i}", label=f"{k}, identified chain")
+            if res_ax is not None:
+                res_ax.plot(e.t, e.traces[k] - ym, marks[i % len(marks)], ms=2, markevery=1 if i == 0 else 5,
+                            color=f"C{i}", label=f"{k}, residual")  # fmt: skip
+        main.legend(fontsize=7, loc="best")
         if title:
-            ax.set_title(title)
+            main.set_title(title)
+        if res_ax is None:
+            main.set_xlabel("time t (s)")
+            return main
+        res_ax.axhline(0.0, color="k", lw=0.6)
+        res_ax.set_ylabel("residual")
+        res_ax.set_xlabel("time t (s)")
+        res_ax.legend(fontsize=7, loc="best")
         return ax
 
     _recorded: Any = None
@@ -332,6 +376,20 @@ def fit_chain(
         return np.concatenate([tr.sw * scale * (tr.y - ym) for tr, ym in zip(traces, predict(x), strict=True)])
 
     fit = minimise(method, residuals, xs, options, J0)
+    bound, i, duration = [], 0, float(experiment.t[-1] - experiment.t[0])
+    for b in unknown:
+        n = pars[b].size
+        bound += [f"block {b}: {m}" for m in pars[b].at_stability_bound(fit["x"][i : i + n], duration)]
+        i += n
+    if bound:
+        warnings.warn(
+            f"the fit ends at the stability bound of its parametrisation: {'; '.join(bound)}. The data may come "
+            "from a marginally stable or unstable block, which the stable model cannot represent",
+            UnstableDataWarning,
+            stacklevel=2,
+        )
+        fit["success"] = False
+        fit["message"] = "at the stability bound: " + "; ".join(bound) + "; " + fit["message"]
     cov, sd = covariance(predict, traces, fit["x"])
     zpks = [ZPK(*m) for m in model_at(fit["x"])]
     blocks = [zp.tf() if b not in known else blocks[b] for b, zp in enumerate(zpks)]

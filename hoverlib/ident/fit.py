@@ -46,116 +46,21 @@ from typing import Any
 
 import control
 import numpy as np
-from scipy import optimize
 
-from hoverlib import lti
+from hoverlib.ident.costs import check_trace_weights
 from hoverlib.ident.experiment import Experiment
-from hoverlib.ident.parametrisation import KINDS, Parametrisation, check_orders
-from hoverlib.ident.search import minimize_dfp, minimize_powell_thesis
+from hoverlib.ident.parametrisation import Parametrisation, check_orders
+from hoverlib.ident.problem import Trace, check_data, check_method, check_samples, minimise, resolve_holds
 from hoverlib.ident.start_estimate import srivc, stabilise
+from hoverlib.ident.summary import FitSummary, model_quantities, summarise
 from hoverlib.ident.uncertainty import Estimate, covariance, cramer_rao_cov, delta_method
 from hoverlib.lti.factors import ZPK
 
-__all__ = [
-    "METHODS",
-    "UnstableDataWarning",
-    "cost",
-    "multi_trace_cost",
-    "FitResult",
-    "fit_tf",
-]
-
-#: The searches of :func:`fit_tf` and :func:`fit_chain` (the optimiser is ``method``).
-METHODS = ("powell", "dfp", "least_squares", "powell_thesis")
+__all__ = ["UnstableDataWarning", "FitResult", "fit_tf"]
 
 
 class UnstableDataWarning(UserWarning):
     """The data look like the response of an unstable plant; the fit is flagged ``success=False``."""
-
-
-# --------------------------------------------------------------------------- costs
-
-
-def cost(y_e: Any, y_m: Any, weights: Any = None) -> float:
-    """Weighted least-squares cost of one trace, Eq 3.12.
-
-    ``J = sum_i omega_i (y_e[i] - y_m[i])**2`` over all samples ``i = 0..I``
-    (Eq 3.9: the error is measurement minus model), with ``omega_i = 1`` unless
-    ``weights`` is given.
-
-    Examples
-    --------
-    >>> cost([1.0, 2.0, 3.0], [1.0, 1.0, 1.0])
-    5.0
-    >>> cost([1.0, 2.0, 3.0], [1.0, 1.0, 1.0], weights=[1.0, 2.0, 0.5])
-    4.0
-    """
-    ye, ym = np.asarray(y_e, dtype=float), np.asarray(y_m, dtype=float)
-    if ye.shape != ym.shape:
-        raise ValueError(f"y_e and y_m have different shapes {ye.shape} and {ym.shape}")
-    for name, a in (("y_e", ye), ("y_m", ym)):
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"{name} contains NaN or infinite values")
-    e2 = (ye - ym) ** 2
-    if weights is None:
-        return float(np.sum(e2))
-    w = np.asarray(weights, dtype=float)
-    if w.shape != ye.shape:
-        raise ValueError(f"weights has shape {w.shape}, the traces {ye.shape}")
-    if not np.all(np.isfinite(w)) or np.any(w < 0):
-        raise ValueError("weights must be finite and non-negative")
-    return float(np.sum(w * e2))
-
-
-def check_trace_weights(trace_weights: Any, n: int) -> np.ndarray:
-    if trace_weights is None:
-        return np.ones(n)
-    w = np.asarray(trace_weights, dtype=float).ravel()
-    if w.size != n:
-        raise ValueError(f"trace_weights has {w.size} entries for {n} traces")
-    if not np.all(np.isfinite(w)) or np.any(w < 0):
-        raise ValueError("trace_weights must be finite and non-negative")
-    if not np.any(w > 0):
-        raise ValueError("trace_weights are all zero: no trace counts in the cost")
-    return w
-
-
-def multi_trace_cost(y_e: Sequence[Any], y_m: Sequence[Any], trace_weights: Any = None, weights: Any = None) -> float:
-    """Cost of several traces fitted at once, Eqs 3.13-3.14.
-
-    ``J = sum_j omega_j eps_j`` with ``eps_j = sum_i (Y_ej[i] - Y_mj[i])**2`` (Eq 3.14),
-    optionally with per-sample weights ``weights[j]`` inside ``eps_j`` (Eq 3.12's
-    ``omega_i``). Eq 3.14 prints the sum from ``i = 1``; every sample is summed here, as
-    in Eq 3.12 (the same thing for a response starting from rest, where the first error
-    is zero).
-
-    Examples
-    --------
-    >>> multi_trace_cost([[1.0, 2.0], [0.0, 3.0]], [[1.0, 1.0], [1.0, 1.0]], [2.0, 0.5])
-    4.5
-    """
-    if len(y_e) != len(y_m):
-        raise ValueError(f"{len(y_e)} measured traces but {len(y_m)} model traces")
-    w = check_trace_weights(trace_weights, len(y_e))
-    sw = [None] * len(y_e) if weights is None else list(weights)
-    if len(sw) != len(y_e):
-        raise ValueError(f"weights has {len(sw)} entries for {len(y_e)} traces")
-    return float(sum(wj * cost(a, b, s) for wj, a, b, s in zip(w, y_e, y_m, sw, strict=True)))
-
-
-# --------------------------------------------------------------------------- the problem
-
-
-class Trace:
-    """One recorded trace of a fit: its checked input record, output and weights."""
-
-    def __init__(self, e: Experiment, trace_weight: float, hold: str) -> None:
-        self.exp = e
-        self.rec = lti.SampledInput(e.t, e.u, hold)
-        self.y = e.y
-        self.w = trace_weight * e.weights_of(e.names[0])
-        self.sw = np.sqrt(self.w)
-        self.n_eff = int(np.count_nonzero(self.w > 0))
 
 
 def _free_basis(poles: list[complex], t: np.ndarray) -> np.ndarray:
@@ -168,16 +73,6 @@ def _free_basis(poles: list[complex], t: np.ndarray) -> np.ndarray:
         elif p.imag == 0:
             cols.append(np.exp(p.real * t))
     return np.column_stack(cols) if cols else np.zeros((t.size, 0))
-
-
-def check_data(e: Experiment, what: str) -> None:
-    name = e.names[0]
-    if not np.any(e.u):
-        raise ValueError(f"{what}: the input of trace {name!r} is zero everywhere; nothing excites the model")
-    if not np.any(e.y):
-        raise ValueError(f"{what}: the output trace {name!r} is zero everywhere; there is nothing to fit")
-    if not np.any(e.weights_of(name) > 0):
-        raise ValueError(f"{what}: the weights of trace {name!r} are all zero; no sample counts in the cost")
 
 
 def _as_experiments(experiments: Any) -> list[Experiment]:
@@ -196,78 +91,6 @@ def _as_experiments(experiments: Any) -> list[Experiment]:
     if not out:
         raise ValueError("no experiments given")
     return out
-
-
-_PENALTY = 1e6
-_SEARCH_DEFAULTS: dict[str, dict[str, Any]] = {
-    "powell": {"xtol": 1e-8, "ftol": 1e-10, "maxfev": 20000},
-    "dfp": {"gtol": 1e-6, "xtol": 1e-12, "ftol": 1e-12, "maxiter": 500, "maxfev": 20000},
-    "powell_thesis": {"xtol": 1e-8, "ftol": 1e-10, "maxfev": 20000},
-    "least_squares": {"method": "lm", "xtol": 1e-12, "ftol": 1e-12, "gtol": 1e-12},
-}
-
-
-def minimise(method: str, model_residuals, x0: np.ndarray, options: dict | None, J0: float) -> dict[str, Any]:
-    """Run one of :data:`METHODS` on the residuals ``model_residuals(x)`` (weighted errors over ``sqrt(J0)``).
-
-    A non-finite residual vector (an overflowing or rejected model) is replaced by a
-    penalty of cost ``_PENALTY``. Returns the fields that :class:`FitResult` and
-    :class:`ChainFitResult` share.
-    """
-    calls = 0
-
-    def residuals(x: np.ndarray) -> np.ndarray:
-        nonlocal calls
-        calls += 1
-        with np.errstate(all="ignore"):
-            r = model_residuals(x)
-        if not np.all(np.isfinite(r)):
-            return np.full(r.size, np.sqrt(_PENALTY / r.size))
-        return r
-
-    def objective(x: np.ndarray) -> float:
-        r = residuals(x)
-        with np.errstate(over="ignore"):
-            v = float(r @ r)
-        return v if np.isfinite(v) else _PENALTY
-
-    opts = dict(_SEARCH_DEFAULTS[method])
-    opts.update(options or {})
-    if method == "least_squares":
-        res = optimize.least_squares(residuals, x0, **opts)
-        nit = int(res.nfev)
-    else:
-        meth = {"powell": "Powell", "dfp": minimize_dfp, "powell_thesis": minimize_powell_thesis}[method]
-        res = optimize.minimize(objective, x0, method=meth, options=opts)
-        nit = int(res.get("nit", 0))
-    nfev = calls  # before the two evaluations below
-    return {
-        "cost": objective(res.x) * J0,
-        "nfev": nfev,
-        "success": bool(res.success),
-        "method": method,
-        "x": np.asarray(res.x, dtype=float),
-        "x0": x0,
-        "start_cost": objective(x0) * J0,
-        "message": str(res.message),
-        "nit": nit,
-        "raw": res,
-    }
-
-
-def check_method(method: str, parametrisation: str) -> None:
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, not {method!r}")
-    if parametrisation not in KINDS:
-        raise ValueError(f"parametrisation must be one of {KINDS}, not {parametrisation!r}")
-
-
-def check_samples(traces: Sequence[Trace], n_params: int) -> None:
-    n = sum(tr.n_eff for tr in traces)
-    if n < 2 * n_params + 1:
-        raise ValueError(
-            f"too few samples: {n} weighted samples for {n_params} parameters; at least {2 * n_params + 1} are needed"
-        )
 
 
 # --------------------------------------------------------------------------- results
@@ -371,15 +194,60 @@ class FitResult:
         predict = _predictor(traces, par.zpk, self.initial_state)
         return Estimate(xt, cramer_rao_cov(predict, traces, xt, noise_sd), lambda v: ZPK(*par.zpk(v)))
 
-    def plot(self, *, axes=None, title: str | None = None, normalise: bool = True):
-        """Each experiment's trace (dots) with the identified model's output (line), one axis per trace."""
+    @property
+    def names(self) -> list[str]:
+        """The name of each entry of :attr:`x` (:meth:`Parametrisation.names`)."""
+        return self.parametrisation.names()
+
+    def summary(self, level: float = 0.95) -> FitSummary:
+        """The model in its user's terms, each quantity with its s.d. and a confidence interval at ``level``.
+
+        The DC gain, each real pole and zero (rad/s), and the natural frequency
+        ``omega_n`` (rad/s) and damping ratio ``zeta`` of each complex pair, from the
+        covariance :attr:`cov` by the delta method; with the covariance of those
+        quantities and of the fit's own parameters as named tables
+        (:class:`~hoverlib.ident.summary.FitSummary`; ``print`` it for a table).
+
+        Examples
+        --------
+        >>> import control, numpy as np
+        >>> from hoverlib import ident, lti
+        >>> t = np.arange(400) * 0.01
+        >>> u = np.ones_like(t)
+        >>> y = lti.simulate(control.tf([18.0], [1.0, 1.2, 9.0]), t, u)
+        >>> y = y + np.random.default_rng(1).normal(0.0, 0.01, t.size)
+        >>> s = ident.fit_tf((t, u, y), 0, 2).summary()
+        >>> round(float(s.table.loc["pole pair 1: omega_n", "value"]), 2)
+        3.0
+        """
+        return summarise(self.estimate, model_quantities, self.names, level=level, success=self.success,
+                         message=self.message)  # fmt: skip
+
+    def residuals(self) -> list[np.ndarray]:
+        """Measured minus model output, one array per experiment (Eq 3.9)."""
+        return [e.y - ym for e, ym in zip(self.experiments, self.outputs(), strict=True)]
+
+    def plot(self, *, axes=None, title: str | None = None, normalise: bool = True, residuals: bool = False):
+        """Each experiment's trace (dots) with the identified model's output (line), one axis per trace.
+
+        With ``residuals=True`` each trace's axis is followed by one of its residuals
+        (measured minus model, Eq 3.9, on the same scale), which should look like the noise:
+        structure left in them is model error. Returns the list of axes.
+        """
         import matplotlib.pyplot as plt
 
+        n = len(self.experiments)
+        rows = 2 * n if residuals else n
         if axes is None:
-            n = len(self.experiments)
-            _, axes = plt.subplots(n, 1, figsize=(8, 2.2 + 1.6 * n), sharex=True, squeeze=False)
+            ratios = [3, 1] * n if residuals else [1] * n
+            _, axes = plt.subplots(rows, 1, figsize=(8, 2.2 + 1.6 * rows), sharex=True, squeeze=False,
+                                   gridspec_kw={"height_ratios": ratios})  # fmt: skip
             axes = list(axes[:, 0])
-        for ax, e, ym in zip(axes, self.experiments, self.outputs(), strict=True):
+        if len(axes) != rows:
+            raise ValueError(f"axes has {len(axes)} axes; this plot needs {rows}")
+        step = 2 if residuals else 1
+        for j, (e, ym) in enumerate(zip(self.experiments, self.outputs(), strict=True)):
+            ax = axes[step * j]
             k = e.names[0]
             ref = e.clean.get(k, e.y)
             scale = float(np.max(np.abs(ref))) if normalise else 1.0
@@ -388,6 +256,12 @@ class FitResult:
             ax.plot(e.t, ym / scale, "-", color="C3", lw=1.2, label="identified model")
             ax.set_ylabel("normalised" if normalise else k)
             ax.legend(fontsize=7, loc="best")
+            if residuals:
+                ra = axes[step * j + 1]
+                ra.plot(e.t, (e.y - ym) / scale, ".", ms=1.5, color="0.3", label="residual (record - model)")
+                ra.axhline(0.0, color="k", lw=0.6)
+                ra.set_ylabel("residual")
+                ra.legend(fontsize=7, loc="best")
         axes[-1].set_xlabel("time t (s)")
         if title:
             axes[0].set_title(title)
@@ -460,14 +334,6 @@ def _unstable_evidence(raw: np.ndarray | None, T: float) -> np.ndarray:
     if raw is None:
         return np.zeros(0, complex)
     return raw[raw.real * T > math.log(10.0)]
-
-
-def resolve_holds(exps: Sequence[Experiment], hold: str | None) -> list[str]:
-    if hold is None:
-        return [e.hold for e in exps]
-    if hold not in lti.HOLDS:
-        raise ValueError(f"hold must be 'zoh' or 'foh', got {hold!r}")
-    return [hold] * len(exps)
 
 
 def fit_tf(
@@ -583,6 +449,16 @@ def fit_tf(
         )
         fit["success"] = False
         fit["message"] = "unstable: " + fit["message"]
+    bound = par.at_stability_bound(fit["x"], min(e.t[-1] - e.t[0] for e in exps))
+    if bound:
+        warnings.warn(
+            f"the fit ends at the stability bound of its parametrisation: {'; '.join(bound)}. The data may come "
+            "from a marginally stable or unstable plant, which the stable model cannot represent",
+            UnstableDataWarning,
+            stacklevel=2,
+        )
+        fit["success"] = False
+        fit["message"] = "at the stability bound: " + "; ".join(bound) + "; " + fit["message"]
     res = FitResult(sys=par.to_tf(fit["x"]), cov=cov, noise_sd=sd, start=start, parametrisation=par,
                     experiments=exps, hold=holds, initial_state=initial_state, **fit)  # fmt: skip
     res._predict = predict

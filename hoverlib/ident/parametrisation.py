@@ -154,6 +154,55 @@ class Parametrisation:
             f"{self.n_rp} real pole(s), {self.n_cp} complex pole pair(s)"
         )
 
+    def names(self) -> list[str]:
+        """The name of each entry of ``x``, in order.
+
+        ``"poles_zeros"``: ``K`` (DC gain), ``tau_i`` (real zeros), ``ln Omega_k`` and ``Z_k``
+        (complex zero pairs), ``ln a_i`` (real poles), ``ln omega_k`` and ``ln zeta_k``
+        (complex pole pairs). ``"coefficients"``: ``beta_0 .. beta_m`` (numerator, highest
+        power first) and ``alpha_1 .. alpha_n`` (Eq 3.1), each divided by its start value.
+        """
+        if self.kind == "coefficients":
+            return [f"beta_{i}" for i in range(self.n_zeros + 1)] + [f"alpha_{i}" for i in range(1, self.n_poles + 1)]
+        out = ["K"] + [f"tau_{i}" for i in range(1, self.n_rz + 1)]
+        for k in range(1, self.n_cz + 1):
+            out += [f"ln Omega_{k}", f"Z_{k}"]
+        out += [f"ln a_{i}" for i in range(1, self.n_rp + 1)]
+        for k in range(1, self.n_cp + 1):
+            out += [f"ln omega_{k}", f"ln zeta_{k}"]
+        return out
+
+    def at_stability_bound(self, x: np.ndarray, duration: float, tol: float = 1e-3) -> list[str]:
+        """The stability-constrained parameters of ``x`` that sit at their bound, as messages naming them.
+
+        In the ``"poles_zeros"`` form every pole is stable for every finite ``x``: a real
+        pole ``-a`` and a pair's damping ``zeta`` are log-parametrised, so the stability
+        boundary (``a = 0``, a pole at the origin; ``zeta = 0``, a pair on the imaginary
+        axis) lies at ``ln a`` or ``ln zeta`` going to minus infinity. A search whose data
+        are best matched on or beyond that boundary ends there. A pole counts as at the
+        bound when its decay over the record, ``a T`` or ``zeta omega T``, is below ``tol``
+        (by default 0.1 %: over the record the mode cannot be told from an undamped one).
+        The ``"coefficients"`` form has no such constraint (an empty list).
+        """
+        if self.kind == "coefficients":
+            return []
+        x = np.asarray(x, dtype=float)
+        i = 1 + self.n_rz + 2 * self.n_cz
+        out = []
+        for k in range(1, self.n_rp + 1):
+            a = math.exp(min(x[i], 700.0))
+            if a * duration < tol:
+                out.append(f"parameter 'ln a_{k}' (real pole {k}) is at its bound: the pole is at {-a:.3g} "
+                           "rad/s, a pole at the origin")  # fmt: skip
+            i += 1
+        for k in range(1, self.n_cp + 1):
+            om, zt = math.exp(min(x[i], 700.0)), math.exp(min(x[i + 1], 700.0))
+            if zt * om * duration < tol:
+                out.append(f"parameter 'ln zeta_{k}' (damping ratio of pole pair {k}, omega_n = {om:.4g} rad/s) is at "
+                           f"its bound: zeta = {zt:.3g}, a pair on the imaginary axis")  # fmt: skip
+            i += 2
+        return out
+
     def log_indices(self) -> np.ndarray:
         """Which entries of ``x`` are logarithms (of a rate, frequency or damping ratio)."""
         if self.kind == "coefficients":

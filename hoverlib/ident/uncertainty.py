@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Estimate", "delta_method", "covariance", "cramer_rao_cov"]
+__all__ = ["Estimate", "delta_method", "jacobian", "covariance", "cramer_rao_cov"]
 
 
 def _h_inverse(H: np.ndarray) -> np.ndarray:
@@ -89,14 +89,24 @@ def delta_method(est: Any, quantity: Callable[[Any], float]) -> tuple[float, flo
     """
     e = est if isinstance(est, Estimate) else est.estimate  # an Estimate, or a fit result
     q0 = float(quantity(e.model_at(e.x)))
-    g = np.empty(e.x.size)
-    for i in range(e.x.size):
-        h = 1e-6 * max(abs(e.x[i]), 1.0)
-        d = np.zeros_like(e.x)
-        d[i] = h
-        g[i] = (float(quantity(e.model_at(e.x + d))) - float(quantity(e.model_at(e.x - d)))) / (2 * h)
+    g = jacobian(lambda x: np.array([float(quantity(e.model_at(x)))]), e.x)[0]
     var = float(g @ e.cov @ g)
     return q0, math.sqrt(max(var, 0.0))
+
+
+def jacobian(f: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
+    """Central-difference Jacobian of the vector function ``f`` at ``x`` (rows: outputs), steps ``1e-6 max(|x_i|, 1)``.
+
+    The gradient of the delta method (:func:`delta_method`); a non-finite output gives a
+    non-finite row.
+    """
+    cols = []
+    for i in range(x.size):
+        h = 1e-6 * max(abs(x[i]), 1.0)
+        d = np.zeros_like(x)
+        d[i] = h
+        cols.append((np.asarray(f(x + d), dtype=float) - np.asarray(f(x - d), dtype=float)) / (2 * h))
+    return np.column_stack(cols) if cols else np.zeros((0, 0))
 
 
 def covariance(

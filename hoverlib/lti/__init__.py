@@ -7,8 +7,9 @@ does both, plus the exact response of the sampled model under a zero- or
 first-order hold, which the identification costs use.
 
 :mod:`hoverlib.lti.response`
-    :func:`simulate`, :func:`simulate_zpk`, :func:`step`, :func:`impulse`, the
-    exact discretisation (:func:`discretise`) and its fast path (:class:`SampledInput`);
+    :func:`simulate`, :func:`simulate_zpk`, :func:`step`, :func:`impulse`;
+:mod:`hoverlib.lti.discretisation`
+    the exact discretisation under a hold (:func:`discretise`) and its fast path (:class:`SampledInput`);
 :mod:`hoverlib.lti.factors`
     the factored form (zeros, poles, gain) and the thesis's printed factors;
 :mod:`hoverlib.lti.fractions`
@@ -19,16 +20,13 @@ first-order hold, which the identification costs use.
     extended-precision reference responses (mpmath).
 """
 
+from hoverlib.lti.checks import HOLDS
+from hoverlib.lti.discretisation import Discretisation, SampledInput, discretise, discretise_zpk
 from hoverlib.lti.factors import zpk_data
 from hoverlib.lti.fractions import CLUSTER_TOL
 from hoverlib.lti.realisation import companion, from_companion, modal
 from hoverlib.lti.response import (
-    HOLDS,
     METHODS,
-    Discretisation,
-    SampledInput,
-    discretise,
-    discretise_zpk,
     impulse,
     partial_fractions,
     relative_error,

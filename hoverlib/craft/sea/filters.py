@@ -1,115 +1,34 @@
-"""The sea of Chapter 8 (§8.1.3): the Pierson-Moskowitz spectrum and its fourth-order filters.
-
-Eq 8.15 as printed
-------------------
-The thesis models the sea by the Pierson-Moskowitz (PM) spectrum
-
-    S(w) = A / w^5 * exp(-B / w^4),   A = 4.894,   B = 3.1094 / h_w^2,
-
-with ``w`` in rad/s and ``h_w`` the significant wave height (metres: Table 8.1's
-Beaufort 4 row has ``h_w = 1.1``). :func:`pierson_moskowitz` implements exactly
-that.
-
-Which convention gives A = 4.894
---------------------------------
-The standard one-parameter PM spectrum of wave elevation, one-sided and per
-rad/s (so that the elevation variance is ``m0 = integral_0^inf S dw``), is
-``S(w) = alpha g^2 / w^5 exp(-B / w^4)`` with Phillips' ``alpha = 8.1e-3``:
-``alpha g^2 = 0.779 m^2 s^-4`` (g = 9.80665 m/s^2), **not** 4.894. The printed
-A is ``2 pi alpha g^2 = 4.8946``: it is the same spectrum *per hertz*, written
-as a function of ``w`` (``S_f(f) = 2 pi S_w(2 pi f)``). Since
-``integral_0^inf A w^-5 exp(-B w^-4) dw = A / (4 B)``, each convention gives a
-different variance and a different significant height ``H_s = 4 sqrt(m0)`` for the
-same printed spectrum (:data:`CONVENTIONS`, :func:`spectral_variance`):
-
-=====================================  ===============  ========================
-convention (variance = c x int_0^inf)   c                 H_s / h_w
-=====================================  ===============  ========================
-one-sided, per Hz (``"one-sided Hz"``)  1 / (2 pi)        1.001
-one-sided, per rad/s                    1                 2.509
-two-sided, per rad/s, 1/(2 pi) (G3)     1 / pi            1.416
-two-sided, per rad/s, plain integral    2                 3.548
-=====================================  ===============  ========================
-
-Only the per-hertz reading makes ``h_w`` the significant wave height of the
-spectrum (to 0.1 %: B = 3.1094/h_w^2 is within 0.2 % of ``4 alpha g^2 / h_w^2``,
-the value that makes ``h_w = 4 sqrt(m0)`` exactly). But Appendix G's Eq G3 takes
-mean squares as ``(1/2 pi) integral_-inf^inf phi dw`` of two-sided densities,
-and §8.1.1 drives ``D(s)`` with white noise "with unit spectral density": a
-filter whose ``|D(jw)|^2`` matches Eq 8.15 then produces waves of variance
-``(1/pi) integral_0^inf S dw``, i.e. significant height ``sqrt(2) h_w``. To
-simulate waves of significant height ``h_w`` through a Table 8.1 filter under
-Eq G3, drive it with white noise of two-sided density 1/2 (rms ratios between
-open and closed loop are unaffected).
-
-Sea filters (Eqs 8.16a-8.19)
-----------------------------
-Eq 8.16a writes the spectrum as white noise through a filter,
-``S(w) = |D(jw)|^2``, and Eq 8.17a fits ``D`` by minimising
-``Delta S = sqrt(integral_0^w [S(w) - |D(jw)|^2]^2 dw)`` "for a range of
-frequencies" (the range is not stated). Two forms are reported: Eq 8.18,
-``K_s s^3 / (s^4 + a_1 s^3 + a_2 s^2 + a_3 s + a_4)`` (ref. 75), and Eq 8.19,
-``K_s s^2 / (...)`` (ref. 78), whose coefficients Table 8.1 lists per Beaufort
-number (:func:`sea_filter`). :func:`fit_sea_filter` refits either form for any
-wave height, by Eq 8.17a as printed (``criterion="power"``) or by the error of
-the amplitude ``sqrt(S) - |D|`` (``criterion="amplitude"``), which the Chapter 8
-page shows is the criterion Table 8.1 actually follows.
-
-The thesis numbers two different equations 8.16 and two 8.17; this book calls
-them 8.16a/8.16b and 8.17a/8.17b in order of appearance (8.16a and 8.17a are the
-ones of this module).
-"""
+"""The sea filters of Eqs 8.16a-8.19: white noise shaped to the spectrum, Table 8.1, and their fit (Eq 8.17a)."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import control
 import numpy as np
-import pandas as pd
-import scipy.integrate
-import scipy.linalg
 from scipy.optimize import least_squares
 
-from hoverlib.thesis import constants, data
+from hoverlib.craft.sea.spectrum import (
+    check_choice,
+    check_h_w,
+    check_omega,
+    filter_coefficients,
+    peak_frequency,
+    pierson_moskowitz,
+)
+from hoverlib.thesis import data
 
 __all__ = [
-    "A_PM",
-    "B_PM",
-    "PHILLIPS_ALPHA",
-    "CONVENTIONS",
     "FORMS",
     "CRITERIA",
-    "pierson_moskowitz",
-    "peak_frequency",
-    "spectral_variance",
-    "significant_wave_height",
-    "beaufort_table",
-    "sea_filter",
     "filter_tf",
+    "sea_filter",
     "default_omega",
     "fit_error",
     "SeaFilterFit",
     "fit_sea_filter",
 ]
-
-#: A of Eq 8.15 as printed (``data/constants.csv`` row ``pm_A``).
-A_PM: float = float(constants.get("pm_A"))
-#: Numerator of B = 3.1094 / h_w^2 in Eq 8.15 (``pm_B_numerator``).
-B_PM: float = float(constants.get("pm_B_numerator"))
-#: Phillips' constant of the standard PM spectrum (not printed in the thesis; ref. 77's value).
-PHILLIPS_ALPHA: float = 8.1e-3
-
-#: ``{convention: c}`` such that the variance of the process is ``c * integral_0^inf S(w) dw``
-#: for a spectrum ``S`` written as a function of ``w`` (rad/s) in that convention.
-CONVENTIONS: dict[str, float] = {
-    "one-sided Hz": 1.0 / (2.0 * math.pi),
-    "one-sided rad/s": 1.0,
-    "two-sided G3": 1.0 / math.pi,
-    "two-sided rad/s": 2.0,
-}
 
 #: Filter forms: ``"s2"`` is Eq 8.19 (Table 8.1), ``"s3"`` is Eq 8.18; the value is the numerator power.
 FORMS: dict[str, int] = {"s2": 2, "s3": 3}
@@ -117,194 +36,12 @@ FORMS: dict[str, int] = {"s2": 2, "s3": 3}
 CRITERIA: dict[str, int] = {"power": 2, "amplitude": 1}
 
 
-# --------------------------------------------------------------------------- validation
-
-
-def _check_h_w(h_w: object) -> float:
-    try:
-        h = float(h_w)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise ValueError(f"h_w (significant wave height, m) must be a number, got {h_w!r}") from None
-    if not math.isfinite(h) or h <= 0:
-        raise ValueError(f"h_w (significant wave height, m) must be positive and finite, got {h_w!r}")
-    return h
-
-
-def _check_omega(omega: object, name: str = "omega") -> np.ndarray:
-    w = np.asarray(omega, dtype=float)
-    if w.size == 0:
-        raise ValueError(f"{name} (rad/s) is empty")
-    if not np.all(np.isfinite(w)):
-        raise ValueError(f"{name} (rad/s) has a non-finite value")
-    if np.any(w <= 0):
-        raise ValueError(f"{name} (rad/s) must be positive; smallest value {float(w.min())!r}")
-    return w
-
-
-def _check_choice(value: str, choices: dict, what: str) -> None:
-    if value not in choices:
-        raise ValueError(f"{what} must be one of {list(choices)}, got {value!r}")
-
-
-# --------------------------------------------------------------------------- spectrum
-
-
-def pierson_moskowitz(omega: object, h_w: float) -> np.ndarray:
-    """The sea spectrum of Eq 8.15 exactly as printed: ``A / w^5 exp(-B / w^4)``.
-
-    Parameters
-    ----------
-    omega : array_like
-        Angular frequency, rad/s (positive).
-    h_w : float
-        Significant wave height, m (positive).
-
-    Returns
-    -------
-    ndarray
-        ``S(w)`` with ``A = 4.894`` and ``B = 3.1094 / h_w^2``; the density is per
-        hertz written as a function of ``w`` (see the module docstring for what
-        each convention implies for the wave height).
-
-    Examples
-    --------
-    >>> from hoverlib import sea
-    >>> round(float(sea.pierson_moskowitz(1.2, 1.1)), 3)
-    0.57
-    """
-    h = _check_h_w(h_w)
-    w = _check_omega(omega)
-    B = B_PM / h**2
-    with np.errstate(under="ignore"):
-        return A_PM / w**5 * np.exp(-B / w**4)
-
-
-def peak_frequency(h_w: float) -> float:
-    """The frequency (rad/s) of the peak of Eq 8.15: ``(4 B / 5)^(1/4)``."""
-    h = _check_h_w(h_w)
-    return (0.8 * B_PM / h**2) ** 0.25
-
-
-def spectral_variance(h_w: float, convention: str = "one-sided Hz") -> float:
-    """Variance ``m0`` (m^2) of the sea of Eq 8.15 in ``convention`` (:data:`CONVENTIONS`).
-
-    ``integral_0^inf A w^-5 exp(-B w^-4) dw = A / (4 B)``, times the convention's
-    factor. ``4 sqrt(m0)`` is the significant wave height the spectrum implies:
-    ``1.001 h_w`` per hertz, ``2.509 h_w`` per rad/s (see the module docstring).
-    """
-    _check_choice(convention, CONVENTIONS, "convention")
-    h = _check_h_w(h_w)
-    return CONVENTIONS[convention] * A_PM * h**2 / (4.0 * B_PM)
-
-
-def significant_wave_height(
-    spectrum: Callable[[np.ndarray], np.ndarray] | control.TransferFunction,
-    convention: str = "one-sided Hz",
-) -> float:
-    """Significant wave height ``4 sqrt(m0)`` (m) of a spectrum, integrated numerically.
-
-    Parameters
-    ----------
-    spectrum : callable or control.TransferFunction
-        Either a function of ``w`` (rad/s, positive array) returning the spectral
-        density (for example ``lambda w: pierson_moskowitz(w, 2.0)``), or a sea
-        filter ``D(s)`` (:func:`sea_filter`), whose ``|D(jw)|^2`` is the
-        spectrum of the white noise it shapes (Eq 8.16a); its integral is then
-        exact, ``pi ||D||_2^2`` from the controllability Gramian.
-    convention : str
-        How the density is normalised (:data:`CONVENTIONS`): the default,
-        ``"one-sided Hz"``, is the one in which Eq 8.15's ``h_w`` is the
-        significant height; ``"two-sided G3"`` is the ``(1/2 pi)`` two-sided
-        convention of Eq G3, which a simulation driven by unit white noise
-        follows (it gives ``sqrt(2)`` times the height of ``"one-sided Hz"``).
-
-    Returns
-    -------
-    float
-        ``4 sqrt(c integral_0^inf S(w) dw)``, ``c`` from :data:`CONVENTIONS`.
-
-    Raises
-    ------
-    ValueError
-        For an unknown convention, an unstable or improper filter, a spectrum
-        that is negative or not finite, or an integral that does not converge.
-
-    Examples
-    --------
-    >>> from hoverlib import sea
-    >>> round(sea.significant_wave_height(lambda w: sea.pierson_moskowitz(w, 1.1)), 3)
-    1.101
-    """
-    _check_choice(convention, CONVENTIONS, "convention")
-    if isinstance(spectrum, control.LTI):
-        _check_filter(spectrum, "spectrum")
-        # integral_0^inf |D(jw)|^2 dw = pi ||D||_2^2, the H2 norm from the controllability Gramian
-        ss = control.ss(spectrum)
-        X = scipy.linalg.solve_continuous_lyapunov(ss.A, -ss.B @ ss.B.T)
-        m0 = CONVENTIONS[convention] * math.pi * float((ss.C @ X @ ss.C.T)[0, 0])
-        return 4.0 * math.sqrt(m0)
-    if callable(spectrum):
-
-        def func(w: float) -> float:
-            v = np.asarray(spectrum(np.array([w])), dtype=float).reshape(-1)[0]
-            if not math.isfinite(v) or v < 0:
-                raise ValueError(f"spectrum({w!r}) = {v!r}: a spectral density must be finite and non-negative")
-            return float(v)
-
-        scale = 1.0
-    else:
-        raise ValueError(f"spectrum must be a callable of omega or a control.TransferFunction, got {type(spectrum)}")
-    pieces = [0.0, 0.5 * scale, scale, 2 * scale, 5 * scale, 20 * scale]
-    total = 0.0
-    for lo, hi in zip(pieces[:-1], pieces[1:], strict=True):
-        total += scipy.integrate.quad(func, lo, hi, limit=200, epsabs=0.0, epsrel=1e-10)[0]
-    tail, err = scipy.integrate.quad(func, pieces[-1], np.inf, limit=200, epsabs=0.0, epsrel=1e-10)
-    if not math.isfinite(tail) or (tail > 0 and err > 1e-6 * (total + tail)):
-        raise ValueError("the spectrum's integral does not converge (does it fall faster than 1/w at high w?)")
-    m0 = CONVENTIONS[convention] * (total + tail)
-    return 4.0 * math.sqrt(m0)
-
-
-def beaufort_table() -> pd.DataFrame:
-    """Table 8.1's Beaufort numbers and wave heights, with the PM peak frequency and implied heights.
-
-    Columns: ``beaufort``, ``wave_height_m`` (as printed), ``peak_rad_s``
-    (:func:`peak_frequency`), and ``H_s`` of Eq 8.15 in each convention of
-    :data:`CONVENTIONS` (``H_s one-sided Hz`` etc., m).
-    """
-    t = data.load_table_8_1()[["beaufort", "wave_height_m"]].copy()
-    t["peak_rad_s"] = [peak_frequency(h) for h in t["wave_height_m"]]
-    for c in CONVENTIONS:
-        t[f"H_s {c}"] = [4.0 * math.sqrt(spectral_variance(h, c)) for h in t["wave_height_m"]]
-    return t
-
-
-# --------------------------------------------------------------------------- filters
-
-
-def _tf_coeffs(sys: control.TransferFunction) -> tuple[np.ndarray, np.ndarray]:
-    tf = control.tf(sys)
-    if tf.ninputs != 1 or tf.noutputs != 1:
-        raise ValueError("a SISO transfer function is required")
-    num = np.atleast_1d(np.asarray(tf.num[0][0], dtype=float))
-    den = np.atleast_1d(np.asarray(tf.den[0][0], dtype=float))
-    return np.trim_zeros(num, "f") if np.any(num) else np.zeros(1), np.trim_zeros(den, "f")
-
-
-def _check_filter(D: control.TransferFunction, name: str) -> None:
-    num, den = _tf_coeffs(D)
-    if len(num) >= len(den):
-        raise ValueError(f"{name} must be strictly proper (its |D(jw)|^2 must be integrable)")
-    if np.any(np.real(np.roots(den)) >= 0):
-        raise ValueError(f"{name} has a pole in the closed right half-plane: not a stable sea filter")
-
-
 def filter_tf(coefficients: object, form: str = "s2") -> control.TransferFunction:
     """``K_s s^n / (s^4 + a_1 s^3 + a_2 s^2 + a_3 s + a_4)`` from ``(K_s, a_1, a_2, a_3, a_4)``.
 
     ``form="s2"`` (``n = 2``) is Eq 8.19, ``"s3"`` (``n = 3``) is Eq 8.18.
     """
-    _check_choice(form, FORMS, "form")
+    check_choice(form, FORMS, "form")
     c = np.asarray(coefficients, dtype=float)
     if c.shape != (5,) or not np.all(np.isfinite(c)):
         raise ValueError(f"coefficients must be 5 finite numbers (K_s, a_1 .. a_4), got {coefficients!r}")
@@ -451,13 +188,13 @@ def fit_error(
     rule on ``omega`` (default :func:`default_omega`). Used to score Table 8.1's
     printed coefficients on the same grid as a refit.
     """
-    _check_choice(form, FORMS, "form")
-    _check_choice(criterion, CRITERIA, "criterion")
-    h = _check_h_w(h_w)
-    w = default_omega(h) if omega is None else _check_omega(omega)
+    check_choice(form, FORMS, "form")
+    check_choice(criterion, CRITERIA, "criterion")
+    h = check_h_w(h_w)
+    w = default_omega(h) if omega is None else check_omega(omega)
     g = _weights(w)
     D = filter_tf(coefficients, form)
-    num, den = _tf_coeffs(D)
+    num, den = filter_coefficients(D)
     mag = np.abs(np.polyval(num, 1j * w) / np.polyval(den, 1j * w))
     p = CRITERIA[criterion]
     target = pierson_moskowitz(w, h) ** (p / 2)
@@ -511,8 +248,8 @@ class SeaFilterFit:
 
     def magnitude(self, omega: object) -> np.ndarray:
         """``|D(jw)|`` of the fitted filter at ``omega`` (rad/s)."""
-        w = _check_omega(omega)
-        num, den = _tf_coeffs(self.sys)
+        w = check_omega(omega)
+        num, den = filter_coefficients(self.sys)
         return np.abs(np.polyval(num, 1j * w) / np.polyval(den, 1j * w))
 
     def band(self, rel_increase: float = 0.01) -> np.ndarray:
@@ -611,10 +348,10 @@ def fit_sea_filter(
     >>> fit.coefficients.round(2).tolist()
     [0.77, 1.85, 4.95, 3.14, 3.72]
     """
-    _check_choice(form, FORMS, "form")
-    _check_choice(criterion, CRITERIA, "criterion")
-    h = _check_h_w(h_w)
-    w = default_omega(h) if omega is None else _check_omega(omega)
+    check_choice(form, FORMS, "form")
+    check_choice(criterion, CRITERIA, "criterion")
+    h = check_h_w(h_w)
+    w = default_omega(h) if omega is None else check_omega(omega)
     g = _weights(w)
     sg = np.sqrt(g)
     n, p = FORMS[form], CRITERIA[criterion]
