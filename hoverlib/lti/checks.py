@@ -18,12 +18,20 @@ UNIFORM_RTOL = 1e-8
 
 
 def check_hold(hold: object) -> str:
+    """``hold`` if it is ``"zoh"`` or ``"foh"``; a ``ValueError`` otherwise."""
     if hold not in HOLDS:
         raise ValueError(f"hold must be 'zoh' or 'foh', got {hold!r}")
     return str(hold)
 
 
-def check_t(t: object, *, uniform: bool, nonneg: bool = False, method: str = "") -> tuple[np.ndarray, float]:
+def check_t(
+    t: object, *, uniform: bool, nonneg: bool = False, method: str = "", hint: str = ""
+) -> tuple[np.ndarray, float]:
+    """``(t, dt)``: strictly increasing finite times, uniform when ``uniform`` (then ``dt`` is their spacing).
+
+    ``hint`` ends the message for a non-uniform grid: what the caller can do instead
+    (default: resample the record onto a uniform grid).
+    """
     try:
         t = np.asarray(t, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -47,12 +55,13 @@ def check_t(t: object, *, uniform: bool, nonneg: bool = False, method: str = "")
         if dev > UNIFORM_RTOL * dt:
             raise ValueError(
                 f"method {method!r} needs uniformly spaced t: the spacing varies by {dev:.3g} s "
-                f"about dt={dt:.6g} s; resample the record, or use method='rk' (or 'ilt')"
+                f"about dt={dt:.6g} s; {hint or 'resample the record onto a uniform grid'}"
             )
     return t, dt
 
 
 def check_u(u: object, t: np.ndarray) -> np.ndarray:
+    """``u`` as finite real samples, one per time of ``t``; a ``ValueError`` naming the problem otherwise."""
     try:
         u = np.asarray(u, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -67,6 +76,7 @@ def check_u(u: object, t: np.ndarray) -> np.ndarray:
 
 
 def check_finite_output(y: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """``y``, or a ``ValueError`` saying where it overflowed and which poles ``p`` are unstable."""
     if not np.all(np.isfinite(y)):
         i = int(np.argmax(~np.isfinite(y)))
         unstable = p[p.real > 0]

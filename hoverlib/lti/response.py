@@ -49,6 +49,7 @@ import math
 import warnings
 from collections.abc import Sequence
 
+import control
 import numpy as np
 
 from hoverlib.lti.checks import HOLDS, check_finite_output, check_hold, check_t, check_u
@@ -64,8 +65,15 @@ __all__ = [
     "impulse",
     "simulate",
     "simulate_zpk",
+    "free_response",
     "relative_error",
 ]
+
+#: What to do with a non-uniform grid, in the message of :func:`simulate` (``"exact"`` needs uniform ``t``).
+NONUNIFORM_HINT = (
+    "resample the record onto a uniform grid, or use method='rk' (any spacing, the input held by `hold` "
+    "between samples); method='ilt' also takes any spacing, but only for a constant input (a step)"
+)
 
 #: Methods of :func:`simulate`: the exact sampled response under the hold, the ILT (constant
 #: input) and Runge-Kutta.
@@ -156,14 +164,16 @@ def step(
 
     Examples
     --------
-    >>> import numpy as np
-    >>> from hoverlib import lti, models
-    >>> y = lti.step(models.G_LC(), np.linspace(0.0, 0.5, 6))
-    >>> bool(abs(y[-1] - 426.5 / 9082.6) < 1e-3 * 426.5 / 9082.6)
+    >>> import control, numpy as np
+    >>> from hoverlib import lti
+    >>> G = control.tf([9.0], [1.0, 1.2, 9.0])  # omega_n = 3 rad/s, zeta = 0.2
+    >>> y = lti.step(G, np.linspace(0.0, 20.0, 5))
+    >>> bool(abs(y[-1] - 1.0) < 1e-3)
     True
     """
     _check_method(method, METHODS)
-    t, dt = check_t(t, uniform=method == "exact", nonneg=True, method=method)
+    t, dt = check_t(t, uniform=method == "exact", nonneg=True, method=method,
+                    hint="use method='ilt' (the default, exact at any times) or 'rk'")  # fmt: skip
     if method == "exact" and t[0] != 0:
         raise ValueError(f"step(method={method!r}) needs t[0] == 0; got t[0]={t[0]}")
     z, p, k = zpk_data(sys)
@@ -244,7 +254,7 @@ def _simulate(
 ) -> np.ndarray:  # fmt: skip
     _check_method(method, METHODS)
     check_hold(hold)
-    t, dt = check_t(t, uniform=method == "exact", method=method)
+    t, dt = check_t(t, uniform=method == "exact", method=method, hint=NONUNIFORM_HINT)
     u = check_u(u, t)
     if method == "ilt" and np.any(u != u[0]):
         raise ValueError(
@@ -256,9 +266,15 @@ def _simulate(
 
 def simulate(
     sys: object, t: object, u: object, hold: str = "zoh", *,
-    method: str = "exact", rtol: float = 1e-12, realisation: str = "modal",
+    method: str = "exact", rtol: float = 1e-12, realisation: str = "modal", x0: object | None = None,
 ) -> np.ndarray:  # fmt: skip
-    """Response of ``sys`` to the sampled input ``u(t)`` from zero initial state at ``t[0]``.
+    """Response to samples ``u(t)``, held constant between samples by default; python-control's is ``hold="foh"``.
+
+    The default hold is the zero-order hold: the input is constant from one sample to
+    the next, as a digital-to-analogue drive or a step is. :func:`control.forced_response`
+    assumes the input linear between samples, which is ``hold="foh"`` here; the two differ
+    by the hold, not by the accuracy (with ``"foh"`` both compute the same response).
+    Zero initial state at ``t[0]``, unless ``x0`` is given.
 
     Parameters
     ----------
@@ -274,22 +290,69 @@ def simulate(
         digital-to-analogue drive, a step), ``"foh"`` linear (a smooth recorded
         signal; the assumption of :func:`control.forced_response`).
     method : {"exact", "ilt", "rk"}
-        ``"exact"``: the exact sampled response under ``hold``. ``"ilt"``: the
-        partial-fraction ILT, for a constant input only (a step of height
-        ``u[0]`` at ``t[0]``). ``"rk"``: adaptive Runge-Kutta (section D.1.2), the
-        input under ``hold``; one integration per sample where the input changes,
-        so slow for long random records.
+        ``"exact"``: the exact sampled response under ``hold`` (uniform ``t``).
+        ``"ilt"``: the partial-fraction ILT, for a constant input only (a step of height
+        ``u[0]`` at ``t[0]``), any spacing. ``"rk"``: adaptive Runge-Kutta (section
+        D.1.2), the input under ``hold``, any spacing; one integration per sample where
+        the input changes, so slow for long random records.
     rtol : float
         Relative tolerance of ``"rk"``.
     realisation : {"modal", "companion"}
         State equations integrated by ``"rk"``.
+    x0 : array_like, optional
+        The state at ``t[0]``: in the states of ``sys`` for a ``StateSpace``, and of
+        ``control.ss(sys)`` for a ``TransferFunction`` (as :func:`control.forced_response`
+        reads its ``X0``). Its free response ``C e^{A (t - t[0])} x0`` is added to the
+        forced one (computed exactly, by partial fractions, for every method).
 
     Returns
     -------
     ndarray
         Output samples ``y(t)``.
+
+    Examples
+    --------
+    >>> import control, numpy as np
+    >>> from hoverlib import lti
+    >>> G = control.ss(control.tf([1.0], [1.0, 1.0]))
+    >>> t = np.arange(5) * 0.1
+    >>> y = lti.simulate(G, t, np.zeros(5), x0=[1.0])  # the free response from x(0) = 1
+    >>> bool(np.allclose(y, (G.C[0, 0]) * np.exp(-t)))
+    True
     """
-    return _simulate(*zpk_data(sys), t, u, hold, method, rtol, realisation)
+    y = _simulate(*zpk_data(sys), t, u, hold, method, rtol, realisation)
+    if x0 is None:
+        return y
+    return y + free_response(sys, np.asarray(t, dtype=float), x0)
+
+
+def free_response(sys: object, t: np.ndarray, x0: object) -> np.ndarray:
+    """``C e^{A (t - t[0])} x0``: the response of ``sys`` from the state ``x0`` at ``t[0]`` with no input.
+
+    The states are those of ``sys`` for a ``StateSpace`` and of ``control.ss(sys)``
+    otherwise. Computed as the impulse response of ``(A, x0, C, 0)`` by its partial
+    fractions (:func:`impulse`), so exactly at any times.
+
+    Raises
+    ------
+    ValueError
+        If ``x0`` is not a finite vector with one entry per state.
+    """
+    ss = sys if isinstance(sys, control.StateSpace) else control.ss(sys)
+    n = ss.nstates
+    try:
+        x = np.asarray(x0, dtype=float).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"x0 must be a vector of {n} real numbers (one per state): {exc}") from exc
+    if x.size != n:
+        raise ValueError(f"x0 has {x.size} entries but sys has {n} states (x0 is in the states of "
+                         f"{'sys' if isinstance(sys, control.StateSpace) else 'control.ss(sys)'})")  # fmt: skip
+    if not np.all(np.isfinite(x)):
+        raise ValueError("x0 contains NaN or inf")
+    if n == 0 or not np.any(x):
+        return np.zeros(t.size)
+    free = control.ss(ss.A, x.reshape(n, 1), ss.C, np.zeros((1, 1)))
+    return impulse(free, t - t[0])
 
 
 def relative_error(y: object, y_ref: object) -> float:
