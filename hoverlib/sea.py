@@ -7,6 +7,7 @@ from hoverlib.craft.sea import (
     CRITERIA,
     FORMS,
     PHILLIPS_ALPHA,
+    THESIS_CONVENTION,
     SeaFilterFit,
     beaufort_table,
     default_omega,
@@ -18,6 +19,7 @@ from hoverlib.craft.sea import (
     sea_filter,
     significant_wave_height,
     spectral_variance,
+    waves,
 )
 
 __all__ = [
@@ -38,4 +40,6 @@ __all__ = [
     "fit_error",
     "SeaFilterFit",
     "fit_sea_filter",
+    "waves",
+    "THESIS_CONVENTION",
 ]

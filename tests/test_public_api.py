@@ -14,7 +14,7 @@ import inspect
 import pytest
 
 SIGNATURES = [
-    ("lti", "simulate", "(sys: 'object', t: 'object', u: 'object', hold: 'str' = 'zoh', *, method: 'str' = 'exact', rtol: 'float' = 1e-12, realisation: 'str' = 'modal') -> 'np.ndarray'"),
+    ("lti", "simulate", "(sys: 'object', t: 'object', u: 'object', hold: 'str' = 'zoh', *, method: 'str' = 'exact', rtol: 'float' = 1e-12, realisation: 'str' = 'modal', x0: 'object | None' = None) -> 'np.ndarray'"),
     ("lti", "simulate_zpk", "(z: 'object', p: 'object', k: 'float', t: 'object', u: 'object', hold: 'str' = 'zoh', *, method: 'str' = 'exact', rtol: 'float' = 1e-12, realisation: 'str' = 'modal') -> 'np.ndarray'"),
     ("lti", "step", "(sys: 'object', t: 'object', method: 'str' = 'ilt', *, rtol: 'float' = 1e-12, realisation: 'str' = 'modal') -> 'np.ndarray'"),
     ("lti", "impulse", "(sys: 'object', t: 'object', method: 'str' = 'ilt', *, rtol: 'float' = 1e-13, realisation: 'str' = 'modal') -> 'np.ndarray'"),
@@ -22,9 +22,9 @@ SIGNATURES = [
     ("ident", "cost", "(y_e: 'Any', y_m: 'Any', weights: 'Any' = None) -> 'float'"),
     ("heave", "closed_loop", "(plant: 'object', *, feedback: 'str' = 'acceleration', gain: 'float', lag_pole: 'float | None' = None, lag_in_loop: 'bool' = True, disturbance: 'object | None' = None) -> 'control.TransferFunction'"),
     ("heave", "nearest_gain", "(plant: 'object', target_poles: 'object', *, feedback: 'str' = 'acceleration', lag_pole: 'float | None' = None, lag_in_loop: 'bool' = True, fit_lag: 'bool' = False, gain_range: 'tuple[float, float]' = (0.0, 1000.0), lag_range: 'tuple[float, float]' = (0.1, 1000.0)) -> 'NearestGain'"),
-    ("sea", "pierson_moskowitz", "(omega: 'object', h_w: 'float') -> 'np.ndarray'"),
+    ("sea", "pierson_moskowitz", "(omega: 'object', h_w: 'float', *, convention: 'str' = 'one-sided Hz') -> 'np.ndarray'"),
     ("sea", "sea_filter", "(beaufort: 'int') -> 'control.TransferFunction'"),
-    ("sea", "fit_sea_filter", "(h_w: 'float', *, form: 'str' = 's2', omega: 'object | None' = None, criterion: 'str' = 'power', x0: 'object | None' = None, multistart: 'bool' = True) -> 'SeaFilterFit'"),
+    ("sea", "fit_sea_filter", "(h_w: 'float | None' = None, *, form: 'str' = 's2', omega: 'object | None' = None, criterion: 'str' = 'power', x0: 'object | None' = None, multistart: 'bool' = True, spectrum: 'object | None' = None, convention: 'str' = 'one-sided Hz') -> 'SeaFilterFit'"),
     ("wiener", "optimal_h", "(P: 'object', D: 'object', M: 'object', lam: 'float' = 0.0) -> 'control.TransferFunction'"),
     ("wiener", "controller", "(P: 'object', H: 'object') -> 'control.TransferFunction'"),
     ("wiener", "lqg_controller", "(P: 'object', D: 'object', M: 'object', lam: 'float' = 0.0) -> 'control.TransferFunction'"),

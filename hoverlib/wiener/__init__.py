@@ -11,12 +11,15 @@ minimises ``g^2 + lam u^2`` (Eq 8.2).
     the blocks of Fig 8.1, the loop closed around a controller, its mean squares, white noise;
 :mod:`hoverlib.wiener.optimal`
     the realisable Wiener optimum (Eqs 8.11-8.14, G8): :func:`optimal_h`, :func:`controller`, :func:`design`;
+:mod:`hoverlib.wiener.noise`
+    spectral-density conventions and sampled white noise (:func:`white_noise`);
 :mod:`hoverlib.wiener.lqg`
     the LQG controller (Kalman filter and state feedback, §8.0).
 """
 
-from hoverlib.wiener.feedback_system import Loop, loop, white_noise
+from hoverlib.wiener.feedback_system import Loop, loop
 from hoverlib.wiener.lqg import lqg_controller
+from hoverlib.wiener.noise import CONVENTIONS, noise_intensity, white_noise
 from hoverlib.wiener.optimal import Design, controller, design, noncausal_h, optimal_h, thesis_controller
 from hoverlib.wiener.spectral_factorisation import causal_part, h2_norm2, spectral_factor
 
@@ -31,6 +34,8 @@ __all__ = [
     "spectral_factor",
     "causal_part",
     "white_noise",
+    "noise_intensity",
+    "CONVENTIONS",
     "Loop",
     "loop",
     "lqg_controller",

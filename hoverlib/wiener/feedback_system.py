@@ -10,7 +10,7 @@ and feeds back ``u = -C (g + M n)``, so that
 (Eqs 8.4-8.9). :func:`loop` closes it around any controller (with an optional actuator
 before the plant, the lag of Fig 8.6) as one state model (:class:`Loop`), with its
 poles, its mean squares ``g^2``, ``u^2`` (Eq G3) and the cost ``g^2 + lam u^2`` of
-Eq 8.2; :meth:`Loop.simulate` drives it with sampled white noise (:func:`white_noise`).
+Eq 8.2; :meth:`Loop.simulate` drives it with sampled white noise (:func:`hoverlib.wiener.noise.white_noise`).
 
 The blocks are checked here for the designs too (:mod:`hoverlib.wiener`,
 :mod:`hoverlib.wiener.lqg`): ``P``, ``D`` and ``M`` are SISO continuous-time transfer
@@ -34,7 +34,6 @@ from hoverlib.lti.factors import siso_polys
 from hoverlib.wiener.spectral_factorisation import AXIS_TOL, h2_norm2
 
 __all__ = [
-    "white_noise",
     "Loop",
     "loop",
 ]
@@ -154,29 +153,6 @@ def ss_matrices(sys: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 # --------------------------------------------------------------------------- the loop of Fig 8.1
 
 
-def white_noise(rng: np.random.Generator, n: int, dt: float) -> np.ndarray:
-    """``n`` samples of unit white noise for a zero-order-hold simulation with step ``dt``.
-
-    Unit two-sided spectral density in the convention of Eq G3 (``(1/2 pi) integral``):
-    a continuous white noise of intensity 1 averaged over each interval ``dt`` has
-    variance ``1/dt``, so the samples are ``N(0, 1/dt)``.
-
-    Raises
-    ------
-    ValueError
-        If ``rng`` is not a numpy Generator, ``n`` not a positive integer, or ``dt``
-        not positive and finite.
-    """
-    if not isinstance(rng, np.random.Generator):
-        raise ValueError(
-            f"rng must be a numpy.random.Generator (np.random.default_rng(seed)), got {type(rng).__name__}"
-        )
-    _positive_finite("dt", dt)
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"n must be a positive integer, got {n!r}")
-    return rng.standard_normal(n) / math.sqrt(dt)
-
-
 @dataclass(frozen=True)
 class Loop:
     """The loop of Fig 8.1 closed with a controller (:func:`loop`).
@@ -237,7 +213,7 @@ class Loop:
     def sampled_g_var(self, dt: float) -> float:
         """Exact mean square of ``g`` at the samples of a zero-order-hold simulation with step ``dt``.
 
-        Both noises held constant over each step at ``N(0, 1/dt)`` (:func:`white_noise`):
+        Both noises held constant over each step at ``N(0, 1/dt)`` (:func:`hoverlib.wiener.noise.white_noise`):
         the discrete Lyapunov equation of the exact ZOH discretisation. It tends to
         :attr:`g_var` (the Eq G3 integral) as ``dt -> 0``; the difference is the
         discretisation of the white noise, not of the simulation, which is exact.

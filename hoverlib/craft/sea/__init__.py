@@ -69,12 +69,14 @@ from hoverlib.craft.sea.filters import (
     fit_error,
     fit_sea_filter,
     sea_filter,
+    waves,
 )
 from hoverlib.craft.sea.spectrum import (
     A_PM,
     B_PM,
     CONVENTIONS,
     PHILLIPS_ALPHA,
+    THESIS_CONVENTION,
     beaufort_table,
     peak_frequency,
     pierson_moskowitz,
@@ -100,4 +102,6 @@ __all__ = [
     "fit_error",
     "SeaFilterFit",
     "fit_sea_filter",
+    "waves",
+    "THESIS_CONVENTION",
 ]

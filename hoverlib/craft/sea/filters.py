@@ -3,21 +3,27 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import control
 import numpy as np
 from scipy.optimize import least_squares
 
+from hoverlib import lti
 from hoverlib.craft.sea.spectrum import (
+    THESIS_CONVENTION,
     check_choice,
+    check_filter,
     check_h_w,
     check_omega,
     filter_coefficients,
     peak_frequency,
     pierson_moskowitz,
+    significant_wave_height,
 )
 from hoverlib.thesis import data
+from hoverlib.wiener.noise import CONVENTIONS, white_noise
 
 __all__ = [
     "FORMS",
@@ -28,6 +34,7 @@ __all__ = [
     "fit_error",
     "SeaFilterFit",
     "fit_sea_filter",
+    "waves",
 ]
 
 #: Filter forms: ``"s2"`` is Eq 8.19 (Table 8.1), ``"s3"`` is Eq 8.18; the value is the numerator power.
@@ -203,12 +210,13 @@ def fit_error(
 
 @dataclass(frozen=True)
 class SeaFilterFit:
-    """A sea filter fitted to Eq 8.15 by Eq 8.17a (:func:`fit_sea_filter`).
+    """A fourth-order filter fitted to a sea spectrum, ``|D(jw)|^2 ~ S(w)`` (:func:`fit_sea_filter`, Eq 8.17a).
 
     Attributes
     ----------
     h_w : float
-        Significant wave height of the fitted spectrum, m.
+        Significant wave height of the fitted spectrum, m (for a spectrum given by its
+        samples, ``4 sqrt(m0)`` of the samples on the grid).
     form, criterion : str
         ``"s2"`` (Eq 8.19) or ``"s3"`` (Eq 8.18); ``"power"`` (Eq 8.17a as
         printed) or ``"amplitude"``.
@@ -227,8 +235,16 @@ class SeaFilterFit:
         ``log(K_s, w_1, w_2, zeta_1, zeta_2)`` (the factors of the quartic);
         large means the coefficients are poorly determined.
     n_starts, nfev : int
-        Start points tried and total residual evaluations (chaotic: never a
-        compared output).
+        Start points tried and total residual evaluations (they depend on the
+        platform's arithmetic; not a result).
+    convention : str
+        The convention of the fitted spectrum (:data:`hoverlib.wiener.noise.CONVENTIONS`):
+        the one in which ``|D(jw)|^2`` is the sea's spectrum, and so the one of the white
+        noise that drives it (:meth:`waves`).
+    spectrum : ndarray or None
+        The fitted spectrum on :attr:`omega` when it was given (None: Eq 8.15 at :attr:`h_w`).
+    source : str
+        What was fitted: ``"Eq 8.15"`` (Pierson-Moskowitz) or ``"spectrum"`` (given).
     """
 
     h_w: float
@@ -245,6 +261,17 @@ class SeaFilterFit:
     _theta: np.ndarray = field(repr=False)
     _jtj: np.ndarray = field(repr=False)
     _cost: float = field(repr=False)
+    convention: str = THESIS_CONVENTION
+    spectrum: np.ndarray | None = field(default=None, repr=False)
+    source: str = "Eq 8.15"
+
+    def significant_wave_height(self) -> float:
+        """``4 sqrt(m0)`` of the fitted filter's spectrum ``|D(jw)|^2`` in its :attr:`convention` (exact, m)."""
+        return significant_wave_height(self.sys, self.convention)
+
+    def waves(self, rng: np.random.Generator, n: int, dt: float) -> np.ndarray:
+        """``n`` samples, every ``dt`` s, of the waves this filter makes: :func:`waves` in its :attr:`convention`."""
+        return waves(self.sys, rng, n, dt, convention=self.convention)
 
     def magnitude(self, omega: object) -> np.ndarray:
         """``|D(jw)|`` of the fitted filter at ``omega`` (rad/s)."""
@@ -273,8 +300,10 @@ class SeaFilterFit:
 
         ax = plt.gca() if ax is None else ax
         p = CRITERIA[self.criterion]
-        S = pierson_moskowitz(self.omega, self.h_w) ** (p / 2)
-        ax.plot(self.omega, S, "k-", lw=1.2, label=f"Eq 8.15, h_w = {self.h_w:g} m")
+        target = pierson_moskowitz(self.omega, self.h_w) if self.spectrum is None else self.spectrum
+        S = target ** (p / 2)
+        ax.plot(self.omega, S, "k-", lw=1.2, label=f"{self.source}, h_w = {self.h_w:.3g} m" if self.spectrum is not None
+                else f"Eq 8.15, h_w = {self.h_w:g} m")  # fmt: skip
         ax.plot(self.omega, self.magnitude(self.omega) ** p, "--", label=label or f"fit ({self.form})", **kw)
         ax.set(xlabel="ω (rad/s)", ylabel="S(ω)" if p == 2 else "√S(ω)")
         return ax
@@ -288,21 +317,85 @@ def _starts(w_p: float) -> list[np.ndarray]:
     return starts
 
 
+def waves(
+    D: control.TransferFunction, rng: np.random.Generator, n: int, dt: float, *, convention: str = THESIS_CONVENTION
+) -> np.ndarray:
+    """``n`` samples, every ``dt`` s from rest, of the sea a filter ``D(s)`` shapes from white noise (Eq 8.16a).
+
+    ``D`` is driven by :func:`hoverlib.wiener.white_noise` of the same ``convention`` as
+    the spectrum ``|D(jw)|^2`` it was fitted to (default ``"one-sided Hz"``, that of
+    Eq 8.15, of :func:`fit_sea_filter` and of Table 8.1's filters), held over each step
+    (:func:`hoverlib.lti.simulate`), so the record's variance is the spectrum's
+    ``m0`` and ``4 x.std()`` tends to its significant wave height. The first samples
+    carry the filter's start from rest: leave out a few of its time constants.
+
+    Raises
+    ------
+    ValueError
+        For a filter that is not stable and strictly proper, and as
+        :func:`hoverlib.wiener.white_noise`.
+    """
+    check_filter(D, "D")
+    v = white_noise(rng, n, dt, convention=convention)
+    return lti.simulate(D, np.arange(n) * float(dt), v)
+
+
+def _target(spectrum: object, omega: object | None) -> tuple[np.ndarray, np.ndarray, Callable | None]:
+    """``(omega, S, callable or None)`` of a spectrum given as a callable of ``w`` or as ``(omega, S)`` arrays."""
+    if callable(spectrum):
+        if omega is None:
+            probe = np.geomspace(1e-3, 1e3, 2001)
+            vals = np.asarray(spectrum(probe), dtype=float)
+            if vals.shape != probe.shape or not np.all(np.isfinite(vals)):
+                raise ValueError("spectrum(omega) must return one finite value per frequency")
+            w_max = _GRID_PEAKS * float(probe[int(np.argmax(vals))])
+            omega = np.linspace(w_max / _N_GRID, w_max, _N_GRID)
+        w = check_omega(omega)
+        S = np.asarray(spectrum(w), dtype=float)
+        fn = spectrum
+    else:
+        try:
+            w_in, S = spectrum  # type: ignore[misc]
+        except (TypeError, ValueError):
+            raise ValueError("spectrum must be a callable of omega (rad/s) or a pair of arrays (omega, S)") from None
+        if omega is not None:
+            raise ValueError("omega is given by the spectrum's arrays (omega, S): do not pass it as well")
+        w = check_omega(w_in)
+        S = np.asarray(S, dtype=float)
+        fn = None
+    if S.shape != w.shape:
+        raise ValueError(f"the spectrum has {S.size} values for {w.size} frequencies")
+    if not np.all(np.isfinite(S)) or np.any(S < 0):
+        raise ValueError("the spectrum must be finite and non-negative at every frequency of omega")
+    if not np.any(S > 0):
+        raise ValueError("the spectrum is zero at every frequency of omega: nothing to fit")
+    return w, S, fn
+
+
 def fit_sea_filter(
-    h_w: float,
+    h_w: float | None = None,
     *,
     form: str = "s2",
     omega: object | None = None,
     criterion: str = "power",
     x0: object | None = None,
     multistart: bool = True,
+    spectrum: object | None = None,
+    convention: str = THESIS_CONVENTION,
 ) -> SeaFilterFit:
-    """Fit the fourth-order sea filter (Eq 8.19 or 8.18) to the spectrum of Eq 8.15 by Eq 8.17a.
+    """Fit a fourth-order filter ``D(s)`` whose ``|D(jw)|^2`` matches a sea spectrum (Eqs 8.16a-8.19).
+
+    White noise through ``D`` then makes the sea (:func:`waves`). The spectrum is the
+    Pierson-Moskowitz one of a significant wave height ``h_w`` (Eq 8.15), or any
+    ``spectrum`` (JONSWAP, a measured one) given as a function of ``w`` or as samples.
+    The error minimised is Eq 8.17a, ``integral [S - |D|^2]^2 dw`` (or that of the
+    amplitudes).
 
     Parameters
     ----------
-    h_w : float
-        Significant wave height (m), any positive value.
+    h_w : float, optional
+        Significant wave height (m), any positive value: fit Eq 8.15 at that height in
+        ``convention``. Give either ``h_w`` or ``spectrum``.
     form : {"s2", "s3"}
         ``"s2"``: ``K_s s^2 / quartic`` (Eq 8.19, Table 8.1); ``"s3"``:
         ``K_s s^3 / quartic`` (Eq 8.18).
@@ -319,6 +412,15 @@ def fit_sea_filter(
     multistart : bool
         Try the six built-in starts (default). ``False`` starts from ``x0``
         only: a continuation step of a scan, about six times faster.
+    spectrum : callable or (array_like, array_like), optional
+        Any spectrum to fit instead of Eq 8.15: a function of ``w`` (rad/s, an array)
+        returning the density, or the pair ``(omega, S)`` of its samples (then the grid
+        is ``omega``). Without ``omega``, a callable is fitted on 400 points up to six
+        times the frequency of its peak.
+    convention : str
+        The convention (:data:`hoverlib.wiener.noise.CONVENTIONS`) of the spectrum, and so
+        of the fitted ``|D(jw)|^2``: default ``"one-sided Hz"``, Eq 8.15's. The fit keeps
+        it (:attr:`SeaFilterFit.convention`) for the white noise that drives the filter.
 
     Returns
     -------
@@ -337,9 +439,10 @@ def fit_sea_filter(
     Raises
     ------
     ValueError
-        If ``h_w`` is not positive and finite, ``form`` / ``criterion`` is
-        unknown, or ``omega`` is not a strictly increasing positive grid of at
-        least 8 points.
+        If ``h_w`` is not positive and finite, neither or both of ``h_w`` and
+        ``spectrum`` are given, ``form`` / ``criterion`` / ``convention`` is unknown,
+        ``omega`` is not a strictly increasing positive grid of at least 8 points, or
+        the spectrum is negative, not finite or zero everywhere.
 
     Examples
     --------
@@ -350,13 +453,27 @@ def fit_sea_filter(
     """
     check_choice(form, FORMS, "form")
     check_choice(criterion, CRITERIA, "criterion")
-    h = check_h_w(h_w)
-    w = default_omega(h) if omega is None else check_omega(omega)
-    g = _weights(w)
-    sg = np.sqrt(g)
+    check_choice(convention, CONVENTIONS, "convention")
+    if (h_w is None) == (spectrum is None):
+        raise ValueError("give the significant wave height h_w (Eq 8.15) or a spectrum, one of the two")
     n, p = FORMS[form], CRITERIA[criterion]
-    target = pierson_moskowitz(w, h) ** (p / 2)
-    w_p = peak_frequency(h)
+    if spectrum is None:
+        h = check_h_w(h_w)
+        w = default_omega(h) if omega is None else check_omega(omega)
+        g = _weights(w)
+        S = pierson_moskowitz(w, h, convention=convention)
+        target = S ** (p / 2)
+        w_p = peak_frequency(h)
+        given = None
+    else:
+        w, S, fn = _target(spectrum, omega)
+        g = _weights(w)
+        target = S ** (p / 2)
+        w_p = float(w[int(np.argmax(S))])
+        m0 = CONVENTIONS[convention] * float(np.sum(g * S))
+        h = significant_wave_height(fn, convention) if fn is not None else 4.0 * math.sqrt(m0)
+        given = S
+    sg = np.sqrt(g)
 
     memo: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
 
@@ -418,4 +535,7 @@ def fit_sea_filter(
         _theta=theta,
         _jtj=J.T @ J,
         _cost=float(best.cost),
+        convention=convention,
+        spectrum=given,
+        source="Eq 8.15" if given is None else "spectrum",
     )

@@ -12,12 +12,14 @@ import scipy.integrate
 import scipy.linalg
 
 from hoverlib.thesis import constants, data
+from hoverlib.wiener.noise import CONVENTIONS
 
 __all__ = [
     "A_PM",
     "B_PM",
     "PHILLIPS_ALPHA",
     "CONVENTIONS",
+    "THESIS_CONVENTION",
     "pierson_moskowitz",
     "peak_frequency",
     "spectral_variance",
@@ -30,27 +32,22 @@ __all__ = [
     "check_filter",
 ]
 
+#: A of Eq 8.15 as printed (``data/constants.csv`` row ``pm_A``).
 A_PM: float = float(constants.get("pm_A"))
 #: Numerator of B = 3.1094 / h_w^2 in Eq 8.15 (``pm_B_numerator``).
 B_PM: float = float(constants.get("pm_B_numerator"))
 #: Phillips' constant of the standard PM spectrum (not printed in the thesis; ref. 77's value).
 PHILLIPS_ALPHA: float = 8.1e-3
 
-#: ``{convention: c}`` such that the variance of the process is ``c * integral_0^inf S(w) dw``
-#: for a spectrum ``S`` written as a function of ``w`` (rad/s) in that convention.
-CONVENTIONS: dict[str, float] = {
-    "one-sided Hz": 1.0 / (2.0 * math.pi),
-    "one-sided rad/s": 1.0,
-    "two-sided G3": 1.0 / math.pi,
-    "two-sided rad/s": 2.0,
-}
-
+#: The convention of Eq 8.15 as printed (``A = 4.894``): one-sided, per hertz, written over ``w`` in rad/s.
+THESIS_CONVENTION = "one-sided Hz"
 
 
 # --------------------------------------------------------------------------- validation
 
 
 def check_h_w(h_w: object) -> float:
+    """``h_w`` as a positive finite float (a significant wave height, m); a ``ValueError`` otherwise."""
     try:
         h = float(h_w)  # type: ignore[arg-type]
     except (TypeError, ValueError):
@@ -61,6 +58,7 @@ def check_h_w(h_w: object) -> float:
 
 
 def check_omega(omega: object, name: str = "omega") -> np.ndarray:
+    """``omega`` as an array of positive finite frequencies (rad/s); a ``ValueError`` naming ``name`` otherwise."""
     w = np.asarray(omega, dtype=float)
     if w.size == 0:
         raise ValueError(f"{name} (rad/s) is empty")
@@ -72,11 +70,13 @@ def check_omega(omega: object, name: str = "omega") -> np.ndarray:
 
 
 def check_choice(value: str, choices: dict, what: str) -> None:
+    """A ``ValueError`` naming ``what`` unless ``value`` is a key of ``choices``."""
     if value not in choices:
         raise ValueError(f"{what} must be one of {list(choices)}, got {value!r}")
 
 
 def filter_coefficients(sys: control.TransferFunction) -> tuple[np.ndarray, np.ndarray]:
+    """Numerator and denominator of a SISO filter, leading zeros trimmed."""
     tf = control.tf(sys)
     if tf.ninputs != 1 or tf.noutputs != 1:
         raise ValueError("a SISO transfer function is required")
@@ -86,6 +86,7 @@ def filter_coefficients(sys: control.TransferFunction) -> tuple[np.ndarray, np.n
 
 
 def check_filter(D: control.TransferFunction, name: str) -> None:
+    """A ``ValueError`` unless ``D`` is a stable, strictly proper filter (an integrable ``|D(jw)|^2``)."""
     num, den = filter_coefficients(D)
     if len(num) >= len(den):
         raise ValueError(f"{name} must be strictly proper (its |D(jw)|^2 must be integrable)")
@@ -96,8 +97,18 @@ def check_filter(D: control.TransferFunction, name: str) -> None:
 # --------------------------------------------------------------------------- spectrum
 
 
-def pierson_moskowitz(omega: object, h_w: float) -> np.ndarray:
-    """The sea spectrum of Eq 8.15 exactly as printed: ``A / w^5 exp(-B / w^4)``.
+def pierson_moskowitz(omega: object, h_w: float, *, convention: str = THESIS_CONVENTION) -> np.ndarray:
+    """The Pierson-Moskowitz spectrum of a sea of significant wave height ``h_w``, in a chosen convention (Eq 8.15).
+
+    The one-parameter Pierson-Moskowitz spectrum of wave elevation, ``S(w) = A / w^5
+    exp(-B / w^4)``, ``B = 3.1094 / h_w^2``, written as a function of the angular
+    frequency ``w`` (rad/s). ``convention`` (:data:`CONVENTIONS`) says how the density is
+    normalised; the same sea (the variance ``m0 = (h_w / 4)^2`` to 0.1 %) is returned in
+    each. The default is the thesis's Eq 8.15 exactly as printed, ``A = 4.894``: the
+    density per hertz (``"one-sided Hz"``). ``"one-sided rad/s"`` is the textbook form,
+    ``A = alpha g^2 = 0.779`` (``A / 2 pi``), and ``"two-sided G3"`` the two-sided
+    ``(1/2 pi) integral`` convention of Eq G3 (``A / 2``), the one a filter driven by unit
+    white noise follows.
 
     Parameters
     ----------
@@ -105,25 +116,31 @@ def pierson_moskowitz(omega: object, h_w: float) -> np.ndarray:
         Angular frequency, rad/s (positive).
     h_w : float
         Significant wave height, m (positive).
+    convention : str
+        A key of :data:`CONVENTIONS`; default ``"one-sided Hz"``, the thesis's.
 
     Returns
     -------
     ndarray
-        ``S(w)`` with ``A = 4.894`` and ``B = 3.1094 / h_w^2``; the density is per
-        hertz written as a function of ``w`` (see the module docstring for what
-        each convention implies for the wave height).
+        ``S(w)`` in ``convention`` (m^2 s, per the convention's unit of frequency).
 
     Examples
     --------
     >>> from hoverlib import sea
     >>> round(float(sea.pierson_moskowitz(1.2, 1.1)), 3)
     0.57
+    >>> round(float(sea.pierson_moskowitz(1.2, 1.1, convention="one-sided rad/s")), 4)
+    0.0907
     """
+    check_choice(convention, CONVENTIONS, "convention")
     h = check_h_w(h_w)
     w = check_omega(omega)
     B = B_PM / h**2
     with np.errstate(under="ignore"):
-        return A_PM / w**5 * np.exp(-B / w**4)
+        S = A_PM / w**5 * np.exp(-B / w**4)
+    if convention == THESIS_CONVENTION:
+        return S
+    return S * (CONVENTIONS[THESIS_CONVENTION] / CONVENTIONS[convention])
 
 
 def peak_frequency(h_w: float) -> float:
