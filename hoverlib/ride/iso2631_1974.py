@@ -25,13 +25,14 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from hoverlib.ride.checks import check_array, check_positive
+from hoverlib.ride.third_octave import ThirdOctaveSpectrum, third_octave_from_psd, third_octave_spectrum
 from hoverlib.tables import Column, Schema, load_schema
 
 __all__ = [
@@ -45,6 +46,7 @@ __all__ = [
     "iso2631_1974_reduced_comfort",
     "AllowableExposure",
     "allowable_exposure_1974",
+    "assess_1974",
 ]
 
 #: Frequency range of the 1974 curves (Hz): one-third-octave centres 1 to 80 Hz.
@@ -175,10 +177,10 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
 
     Examples
     --------
-    >>> from hoverlib import iso2631_1974
-    >>> float(iso2631_1974.iso2631_1974_fdp(6.3, 8.0))
+    >>> from hoverlib import ride
+    >>> float(ride.iso2631_1974_fdp(6.3, 8.0))
     0.315
-    >>> float(iso2631_1974.iso2631_1974_fdp(1.0, 8.0))  # twice the 4-8 Hz level at 1 Hz
+    >>> float(ride.iso2631_1974_fdp(1.0, 8.0))  # twice the 4-8 Hz level at 1 Hz
     0.63
     """
     f = _check_f_1974(f_hz)
@@ -227,7 +229,9 @@ class AllowableExposure:
         limit, NaN above range), ``below_range``, ``above_range``.
     excluded_f_hz : tuple of float
         Bands outside 1-80 Hz that the 1974 curves do not cover (never silently
-        dropped: listed here, and the page says so).
+        dropped: listed here).
+    spectrum : ThirdOctaveSpectrum or None
+        The one-third-octave spectrum assessed, when :func:`assess_1974` computed it.
     """
 
     hours: float
@@ -237,6 +241,24 @@ class AllowableExposure:
     boundary: str
     bands: pd.DataFrame = field(repr=False)
     excluded_f_hz: tuple[float, ...] = ()
+    spectrum: ThirdOctaveSpectrum | None = field(default=None, repr=False)
+
+    def plot(self, ax=None):  # noqa: ANN001, ANN201 (matplotlib)
+        """The assessed band rms (markers) against the boundary at the allowed exposure (line); returns the axes."""
+        import matplotlib.pyplot as plt
+
+        ax = plt.gca() if ax is None else ax
+        f = self.bands["f_hz"].to_numpy()
+        a = self.bands["a_rms_m_s2"].to_numpy()
+        keep = a > 0
+        ax.loglog(f[keep], a[keep], "o", ms=4, color="0.2", label="band rms")
+        if f.size and math.isfinite(self.hours):
+            grid = np.geomspace(max(f.min(), F_RANGE_1974_HZ[0]), min(f.max(), F_RANGE_1974_HZ[1]), 200)
+            curve = iso2631_1974_fdp(grid, self.hours) * _BOUNDARY_FACTOR[self.boundary]
+            ax.loglog(grid, curve, "k--", lw=1.2, label=f"{self.boundary} boundary at {self}")
+        ax.set(xlabel="frequency (Hz)", ylabel="rms acceleration (m/s²)")
+        ax.legend(fontsize=7, loc="best")
+        return ax
 
     def __str__(self) -> str:
         if self.below_range:
@@ -315,3 +337,70 @@ def allowable_exposure_1974(
         return AllowableExposure(EXPOSURE_RANGE_1974_H[1], float(fi[i]), False, True, boundary, bands, excluded)
     i = int(np.nanargmin(hours))
     return AllowableExposure(float(hours[i]), float(fi[i]), False, False, boundary, bands, excluded)
+
+
+def assess_1974(
+    *,
+    psd: tuple[object, object] | None = None,
+    record: tuple[object, object] | None = None,
+    f_min_hz: float = F_RANGE_1974_HZ[0],
+    f_max_hz: float = F_RANGE_1974_HZ[1],
+    boundary: str = "fdp",
+    resolution: int = 40,
+) -> AllowableExposure:
+    """The ISO 2631:1974 assessment of a vertical vibration in one call: the exposure time it allows.
+
+    The one-third-octave band rms of the vibration (:func:`third_octave_from_psd` of a
+    power spectral density, or :func:`third_octave_spectrum` of a record), assessed band
+    by band against the boundary (:func:`allowable_exposure_1974`). The bands are those
+    whose centres lie in ``[f_min_hz, f_max_hz]``, by default the whole range of the
+    1974 curves (1-80 Hz); the data must cover them (a record sampled fast enough, a
+    density whose grid reaches the bands' edges), else the error says which bands to keep.
+
+    Parameters
+    ----------
+    psd : (f_hz, S), optional
+        A one-sided acceleration spectral density ((m/s^2)^2/Hz) on a strictly increasing
+        grid (Hz).
+    record : (t_s, a), optional
+        A uniformly sampled acceleration record (s, m/s^2). Give ``psd`` or ``record``.
+    f_min_hz, f_max_hz : float
+        The band centres assessed, inside 1-80 Hz.
+    boundary : {"fdp", "exposure limit", "reduced comfort"}
+    resolution : int
+        Frequency bins per band for a record (:func:`third_octave_spectrum`).
+
+    Returns
+    -------
+    AllowableExposure
+        The allowed exposure, the limiting band and the spectrum assessed (``.spectrum``);
+        ``.plot()`` draws the bands against the boundary.
+
+    Raises
+    ------
+    ValueError
+        If neither or both of ``psd`` and ``record`` are given, the band range is outside
+        1-80 Hz or beyond the data, and as the functions it calls.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from hoverlib import ride
+    >>> f = np.linspace(0.5, 100.0, 20000)
+    >>> r = ride.assess_1974(psd=(f, np.full(f.size, 0.1)))  # 0.1 (m/s^2)^2/Hz, flat
+    >>> print(r, "limited by the band at", round(r.limiting_f_hz, 1), "Hz")
+    5.3 h limited by the band at 7.9 Hz
+    """
+    if (psd is None) == (record is None):
+        raise ValueError("give the vibration as psd=(f_hz, S) or as record=(t_s, a), one of the two")
+    lo, hi = F_RANGE_1974_HZ
+    if _outside(np.array([f_min_hz, f_max_hz], dtype=float), lo, hi).any() or not f_min_hz <= f_max_hz:
+        raise ValueError(f"f_min_hz = {f_min_hz:g}, f_max_hz = {f_max_hz:g} Hz: the 1974 curves cover {lo:g}-{hi:g} Hz")
+    if psd is not None:
+        f, S = psd
+        spec = third_octave_from_psd(f, S, f_min_hz=f_min_hz, f_max_hz=f_max_hz)
+    else:
+        t, a = record
+        spec = third_octave_spectrum(t, a, f_min_hz=f_min_hz, f_max_hz=f_max_hz, resolution=resolution)
+    result = allowable_exposure_1974(spec.f_hz, spec.rms, boundary=boundary)
+    return replace(result, spectrum=spec)

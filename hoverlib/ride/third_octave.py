@@ -1,8 +1,9 @@
-"""One-third-octave band spectra of a record (base-ten bands, IEC 61260, as ISO 2631 uses them).
+"""One-third-octave band spectra of a record or of a spectral density (base-ten bands, IEC 61260, as ISO 2631 uses).
 
 The ISO 2631:1974 boundaries (:mod:`hoverlib.ride.iso2631_1974`) assess a spectrum band by
 band in one-third octaves: :func:`third_octave_bands` are the bands whose centres lie
-in a range and :func:`third_octave_spectrum` the band rms of a uniformly sampled record
+in a range, :func:`third_octave_spectrum` the band rms of a uniformly sampled record and
+:func:`third_octave_from_psd` those of a one-sided power spectral density
 (:class:`ThirdOctaveSpectrum`, which draws itself). Frequencies in Hz.
 """
 
@@ -14,12 +15,14 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from hoverlib.ride.checks import check_array, check_positive
+from hoverlib.ride.checks import check_array, check_grid, check_on_grid, check_positive
+from hoverlib.ride.iso2631_1997 import integrate_psd
 
 __all__ = [
     "third_octave_bands",
     "ThirdOctaveSpectrum",
     "third_octave_spectrum",
+    "third_octave_from_psd",
 ]
 
 _NOMINAL = (1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0)
@@ -59,9 +62,10 @@ class ThirdOctaveSpectrum:
     bands : DataFrame
         :func:`third_octave_bands` plus ``rms`` (in the record's unit).
     duration_s : float
-        Averaging time of the rms (the record length).
+        Averaging time of the rms (the record length); NaN for a spectrum computed from
+        a spectral density (:func:`third_octave_from_psd`), which is an expectation.
     total_rms : float
-        rms of the whole record (all frequencies).
+        rms of the whole record (all frequencies), or of the spectral density over its grid.
     label : str
     """
 
@@ -140,3 +144,58 @@ def third_octave_spectrum(
     out = bands.copy()
     out["rms"] = np.sqrt(ms)
     return ThirdOctaveSpectrum(out, duration, float(np.sqrt(np.mean(x**2))), label)
+
+
+def third_octave_from_psd(
+    f_hz: object, psd: object, *, f_min_hz: float, f_max_hz: float, label: str = ""
+) -> ThirdOctaveSpectrum:
+    """One-third-octave band rms of a one-sided power spectral density: ``rms^2 = integral_band S(f) df``.
+
+    The density is integrated over each band's edges by the trapezoidal rule on its
+    grid, the band edges linearly interpolated (as
+    :func:`hoverlib.ride.iso2631_1997.weighted_rms` integrates). The grid should resolve
+    each band (several frequencies per band): a coarser one is integrated as the
+    straight lines between its points.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Strictly increasing positive frequencies (Hz).
+    psd : array_like
+        One-sided power spectral density on ``f_hz`` (unit^2/Hz), non-negative.
+    f_min_hz, f_max_hz : float
+        The bands whose centres lie in this range (:func:`third_octave_bands`); every band
+        must lie inside the grid.
+    label : str
+
+    Raises
+    ------
+    ValueError
+        For a bad grid, a mismatched, negative or non-finite density, or a band that
+        reaches beyond the grid (the message names the band and the grid).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from hoverlib import ride
+    >>> f = np.linspace(0.5, 20.0, 4000)
+    >>> s = ride.third_octave_from_psd(f, np.full(f.size, 0.01), f_min_hz=1.0, f_max_hz=10.0)
+    >>> round(float(s.rms[s.bands["nominal_hz"] == 4.0][0] ** 2), 5)  # 0.01 (m/s^2)^2/Hz x 0.919 Hz
+    0.00919
+    """
+    f = check_grid("f_hz", f_hz)
+    S = check_on_grid("psd", psd, f)
+    bands = third_octave_bands(f_min_hz, f_max_hz)
+    lo, hi = float(bands["lower_hz"].iloc[0]), float(bands["upper_hz"].iloc[-1])
+    if lo < f[0] * (1 - 1e-12) or hi > f[-1] * (1 + 1e-12):
+        raise ValueError(
+            f"the bands {bands['nominal_hz'].iloc[0]:g}-{bands['nominal_hz'].iloc[-1]:g} Hz reach from {lo:.4g} to "
+            f"{hi:.4g} Hz, beyond the density's grid [{f[0]:.4g}, {f[-1]:.4g}] Hz: narrow f_min_hz/f_max_hz or "
+            "extend the grid"
+        )
+    ms = [integrate_psd(f, S, max(a, f[0]), min(b, f[-1])) for a, b in zip(bands["lower_hz"], bands["upper_hz"],
+                                                                          strict=True)]  # fmt: skip
+    out = bands.copy()
+    out["rms"] = np.sqrt(ms)
+    total = math.sqrt(integrate_psd(f, S, f[0], f[-1]))
+    return ThirdOctaveSpectrum(out, math.nan, total, label)

@@ -14,11 +14,14 @@ minimises ``g^2 + lam u^2`` (Eq 8.2).
 :mod:`hoverlib.wiener.noise`
     spectral-density conventions and sampled white noise (:func:`white_noise`);
 :mod:`hoverlib.wiener.lqg`
-    the LQG controller (Kalman filter and state feedback, §8.0).
+    the LQG design (Kalman filter and state feedback, §8.0): :func:`lqg_design`, :func:`lqg_controller`;
+:mod:`hoverlib.wiener.margins`
+    gain and phase margins of a loop (:func:`margins`, python-control's ``stability_margins``).
 """
 
 from hoverlib.wiener.feedback_system import Loop, loop
-from hoverlib.wiener.lqg import lqg_controller
+from hoverlib.wiener.lqg import LQGDesign, lqg_controller, lqg_design
+from hoverlib.wiener.margins import Margins, margins
 from hoverlib.wiener.noise import CONVENTIONS, noise_intensity, white_noise
 from hoverlib.wiener.optimal import Design, controller, design, noncausal_h, optimal_h, thesis_controller
 from hoverlib.wiener.spectral_factorisation import causal_part, h2_norm2, spectral_factor
@@ -39,4 +42,8 @@ __all__ = [
     "Loop",
     "loop",
     "lqg_controller",
+    "LQGDesign",
+    "lqg_design",
+    "Margins",
+    "margins",
 ]

@@ -31,6 +31,7 @@ import scipy.linalg
 
 from hoverlib import lti
 from hoverlib.lti.factors import siso_polys
+from hoverlib.wiener.margins import Margins, margins
 from hoverlib.wiener.spectral_factorisation import AXIS_TOL, h2_norm2
 
 __all__ = [
@@ -169,6 +170,9 @@ class Loop:
     g_var, u_var : float
         ``g^2``, ``u^2`` (Eq G3 mean squares; ``inf`` for ``u`` when the controller
         passes white noise straight through; ``nan`` when the loop is unstable).
+    loop_gain : control.StateSpace
+        The loop transfer function ``L = C A P`` (controller, actuator, plant), whose
+        negative feedback closes the loop; its margins are :attr:`margins`.
     """
 
     A: np.ndarray = field(repr=False)
@@ -181,6 +185,14 @@ class Loop:
     stable: bool
     g_var: float
     u_var: float
+    loop_gain: control.StateSpace | None = field(default=None, repr=False)
+
+    @property
+    def margins(self) -> Margins:
+        """Gain and phase margins of the loop (:func:`hoverlib.wiener.margins.margins` of :attr:`loop_gain`)."""
+        if self.loop_gain is None:
+            raise ValueError("this loop was built without its loop transfer function: close it with loop()")
+        return margins(self.loop_gain)
 
     def _ch(self, C: np.ndarray, D: np.ndarray, j: int) -> control.StateSpace:
         return control.ss(self.A, self.B[:, j : j + 1], C, D[:, j : j + 1])
@@ -293,7 +305,8 @@ def loop(P: object, D: object, M: object, C: object, *, actuator: object | None 
     Returns
     -------
     Loop
-        The closed-loop state model, its poles, stability and the mean squares ``g^2``, ``u^2``.
+        The closed-loop state model, its poles, stability, the mean squares ``g^2``, ``u^2``
+        and the loop transfer function with its gain and phase margins (:attr:`Loop.margins`).
 
     Raises
     ------
@@ -354,4 +367,13 @@ def loop(P: object, D: object, M: object, C: object, *, actuator: object | None 
         g_var, u_var = _ms(A, B, Cg, Dg), _ms(A, B, Cu, Du)
     else:
         g_var = u_var = math.nan
-    return Loop(A=A, B=B, Cg=Cg, Dg=Dg, Cu=Cu, Du=Du, poles=poles, stable=stable, g_var=g_var, u_var=u_var)
+    L = _as_ss(C) * _as_ss(1.0 if actuator is None else actuator) * _as_ss(P)
+    return Loop(A=A, B=B, Cg=Cg, Dg=Dg, Cu=Cu, Du=Du, poles=poles, stable=stable, g_var=g_var, u_var=u_var,
+                loop_gain=L)  # fmt: skip
+
+
+def _as_ss(sys: object) -> control.StateSpace:
+    """A block (a system or a constant gain) as a state model, in the modal form of :func:`realise`."""
+    if isinstance(sys, control.LTI):
+        return realise(sys)
+    return control.ss(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), [[float(sys)]])

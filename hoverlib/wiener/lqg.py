@@ -11,16 +11,103 @@ optimum as :func:`hoverlib.wiener.optimal_h` by a different route, a check of bo
 
 from __future__ import annotations
 
+import functools
+from dataclasses import dataclass, field
+
 import control
 import numpy as np
 
-from hoverlib.wiener.feedback_system import check_lam, noise_spectrum, plant_and_sea_polys, ss_matrices
+from hoverlib.wiener.feedback_system import Loop, check_lam, loop, noise_spectrum, plant_and_sea_polys, ss_matrices
+from hoverlib.wiener.margins import Margins
 
-__all__ = ["lqg_controller"]
+__all__ = ["LQGDesign", "lqg_design", "lqg_controller"]
+
+
+@dataclass(frozen=True)
+class LQGDesign:
+    """An LQG design (:func:`lqg_design`): the Kalman and state-feedback gains, the controller, the loop.
+
+    The plant, sea and noise filters stacked into one model ``x' = A x + B u + G (v, n)``,
+    ``g = C_g x + d_P u``, ``y = C_y x + d_P u + H_w (v, n)``; the controller is
+    ``u = -K x_hat`` with the Kalman filter ``x_hat' = A x_hat + B u + L (y - C_y x_hat - d_P u)``.
+
+    Attributes
+    ----------
+    lam : float
+        The Lagrange multiplier of ``g^2 + lam u^2`` (Eq 8.2).
+    K : ndarray
+        State-feedback gain (1 x n), :func:`control.lqr`.
+    L : ndarray
+        Kalman gain (n x 1), :func:`control.lqe` (with the process/measurement
+        cross-covariance removed first).
+    C : control.TransferFunction
+        ``C(s) = K (sI - A + B K + L C_y - L d_P K)^-1 L``, in the sign of Fig 8.1
+        (``u = -C (g + M n)``); :func:`lqg_controller` returns it.
+    A, B, C_g, C_y : ndarray
+        The stacked model (states of ``P``, then ``D``, then ``M``).
+    controller_ss : control.StateSpace
+        ``C(s)`` as the observer-based state model it is built as.
+    """
+
+    lam: float
+    K: np.ndarray = field(repr=False)
+    L: np.ndarray = field(repr=False)
+    C: control.TransferFunction = field(repr=False)
+    A: np.ndarray = field(repr=False)
+    B: np.ndarray = field(repr=False)
+    C_g: np.ndarray = field(repr=False)
+    C_y: np.ndarray = field(repr=False)
+    controller_ss: control.StateSpace = field(repr=False)
+    P: object = field(default=None, repr=False, compare=False)
+    D: object = field(default=None, repr=False, compare=False)
+    M: object = field(default=None, repr=False, compare=False)
+    actuator: object = field(default=None, repr=False, compare=False)
+
+    @functools.cached_property
+    def loop(self) -> Loop:
+        """The loop closed by :attr:`C` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
+        return loop(self.P, self.D, self.M, self.C, actuator=self.actuator)
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Poles of the closed loop."""
+        return self.loop.poles
+
+    @property
+    def stable(self) -> bool:
+        """Whether the closed loop is internally stable."""
+        return self.loop.stable
+
+    @property
+    def margins(self) -> Margins:
+        """Gain and phase margins of the loop ``C A P``."""
+        return self.loop.margins
+
+    def plot(self, axes=None):
+        """Bode plot of the loop transfer function with its margins (:meth:`Margins.plot`); returns the axes."""
+        return self.margins.plot(axes)
 
 
 def lqg_controller(P: object, D: object, M: object, lam: float = 0.0) -> control.TransferFunction:
-    """The LQG controller for ``g^2 + lam u^2``: Kalman filter plus state feedback (separation principle, §8.0).
+    """The LQG controller ``C(s)`` for ``g^2 + lam u^2`` (:func:`lqg_design`, whose :attr:`~LQGDesign.C` it is).
+
+    Parameters
+    ----------
+    P, D, M, lam
+        As :func:`lqg_design`.
+
+    Returns
+    -------
+    control.TransferFunction
+        ``C(s)``, in the sign convention of Fig 8.1 (``u = -C (g + M n)``).
+    """
+    return lqg_design(P, D, M, lam).C
+
+
+
+
+def lqg_design(P: object, D: object, M: object, lam: float = 0.0, *, actuator: object | None = None) -> LQGDesign:
+    """The LQG design for ``g^2 + lam u^2``: Kalman filter plus state feedback (the separation principle, §8.0).
 
     The plant, sea and noise filters are stacked into one state model, ``x = (x_P, x_D,
     x_M)``; ``control.lqe`` gives the stationary Kalman gain ``L`` for the unit white
@@ -36,10 +123,15 @@ def lqg_controller(P: object, D: object, M: object, lam: float = 0.0) -> control
         As :func:`hoverlib.wiener.optimal_h`; ``M`` must have a white component (a constant, or a
         biproper filter) for the Kalman filter to be regular.
 
+    actuator : control.TransferFunction, optional
+        Not part of the design; placed between controller and plant in
+        :attr:`LQGDesign.loop` (poles, stability, margins).
+
     Returns
     -------
-    control.TransferFunction
-        ``C(s)``, in the sign convention of Fig 8.1 (``u = -C (g + M n)``).
+    LQGDesign
+        The gains ``K`` and ``L``, the controller ``C(s)`` (sign convention of Fig 8.1,
+        ``u = -C (g + M n)``) and its loop.
 
     Raises
     ------
@@ -52,6 +144,7 @@ def lqg_controller(P: object, D: object, M: object, lam: float = 0.0) -> control
     """
     lam = check_lam(lam)
     plant_and_sea_polys(P, D)
+    M_given = M
     if not isinstance(M, control.LTI):
         M = control.tf([float(noise_spectrum(M)[0][0])], [1.0])
     else:
@@ -96,4 +189,6 @@ def lqg_controller(P: object, D: object, M: object, lam: float = 0.0) -> control
     L = np.asarray(Lp).reshape(n, 1) + S / V
     K = np.asarray(K).reshape(1, n)
     Ac = A - B @ K - L @ Cy + L * dp @ K
-    return control.ss2tf(control.ss(Ac, L, K, np.zeros((1, 1))))
+    css = control.ss(Ac, L, K, np.zeros((1, 1)))
+    return LQGDesign(lam=lam, K=K, L=L, C=control.ss2tf(css), A=A, B=B, C_g=Cg, C_y=Cy, controller_ss=css,
+                     P=P, D=D, M=M_given, actuator=actuator)  # fmt: skip

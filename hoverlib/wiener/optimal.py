@@ -49,6 +49,7 @@ thesis's negative feedback, ``u = -C (g + M n)``.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -59,13 +60,16 @@ import scipy.linalg
 import scipy.signal
 
 from hoverlib.wiener.feedback_system import (
+    Loop,
     check_lam,
+    loop,
     noise_block,
     noise_spectrum,
     plant_and_sea_polys,
     realise,
     siso_num_den,
 )
+from hoverlib.wiener.margins import Margins
 from hoverlib.wiener.spectral_factorisation import h2_norm2, half_factor, mirror, poly_add, poly_mul
 
 __all__ = ["optimal_h", "noncausal_h", "controller", "Design", "design", "thesis_controller"]
@@ -228,7 +232,7 @@ def controller(P: object, H: object) -> control.TransferFunction:
 
 @dataclass(frozen=True)
 class Design:
-    """A Wiener design (:func:`design`): ``H``, its controller ``C``, the costs.
+    """A Wiener design (:func:`design`): the optimal closed loop ``H``, its controller ``C``, the costs, the loop.
 
     ``g_var``, ``u_var`` are the mean squares of Eq G3 under the optimal ``H``
     (``u_var`` is ``inf`` when the optimum passes white measurement noise to ``u``,
@@ -236,6 +240,12 @@ class Design:
     ``None`` when ``H / (P (1 - H))`` is improper (at ``lam = 0`` with a plant of
     relative degree 2 or more the optimum is not realisable by any proper
     controller).
+
+    The design carries its blocks, so its closed loop is at hand: :attr:`loop` is the
+    loop of ``P``, ``D``, ``M`` closed by ``C`` (with the ``actuator`` between controller
+    and plant, if one was given to :func:`design`: the design itself assumes none),
+    with its poles, stability, mean squares and gain and phase margins
+    (:attr:`poles`, :attr:`stable`, :attr:`margins`).
     """
 
     lam: float
@@ -244,18 +254,61 @@ class Design:
     g_var: float
     u_var: float
     cost: float
+    P: object = field(default=None, repr=False, compare=False)
+    D: object = field(default=None, repr=False, compare=False)
+    M: object = field(default=None, repr=False, compare=False)
+    actuator: object = field(default=None, repr=False, compare=False)
+
+    @functools.cached_property
+    def loop(self) -> Loop:
+        """The loop closed by :attr:`C` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
+        if self.C is None:
+            raise ValueError(f"the optimum at lam = {self.lam:g} has no proper controller C: there is no loop to close")
+        if self.P is None:
+            raise ValueError("this Design was made without its blocks; build it with wiener.design(P, D, M, lam)")
+        return loop(self.P, self.D, self.M, self.C, actuator=self.actuator)
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Poles of the closed loop (:attr:`loop`)."""
+        return self.loop.poles
+
+    @property
+    def stable(self) -> bool:
+        """Whether the closed loop (:attr:`loop`) is internally stable."""
+        return self.loop.stable
+
+    @property
+    def margins(self) -> Margins:
+        """Gain and phase margins of the loop ``C A P`` (:class:`~hoverlib.wiener.margins.Margins`)."""
+        return self.loop.margins
+
+    def plot(self, axes=None):
+        """Bode plot of the loop transfer function with its margins (:meth:`Margins.plot`); returns the axes."""
+        return self.margins.plot(axes)
 
 
 def _modal(sys: object) -> control.StateSpace:
     return realise(sys) if isinstance(sys, control.LTI) else control.ss([], [], [], [[float(sys)]])  # type: ignore[arg-type]
 
 
-def design(P: object, D: object, M: object, lam: float = 0.0) -> Design:
-    """The exact Wiener design at ``lam``: :func:`optimal_h`, :func:`controller` and its costs.
+def design(P: object, D: object, M: object, lam: float = 0.0, *, actuator: object | None = None) -> Design:
+    """The optimal (Wiener) feedback design for ``g^2 + lam u^2``: ``H``, the controller ``C``, costs and loop.
 
-    The mean squares come from ``H`` directly: ``g = (1 - H) P D v - H M n`` and
-    ``u = -H D v - (H / P) M n`` (Eqs 8.4-8.9), each channel a series connection of
-    modal realisations (no polynomial products).
+    :func:`optimal_h` and :func:`controller` (Eqs 8.11-8.14). The mean squares come from
+    ``H`` directly: ``g = (1 - H) P D v - H M n`` and ``u = -H D v - (H / P) M n``
+    (Eqs 8.4-8.9), each channel a series connection of modal realisations (no
+    polynomial products). ``actuator`` (a proper SISO system, optional) is not part of
+    the optimisation; it sits between controller and plant in :attr:`Design.loop`, whose
+    poles, stability and margins then show what it does to the design.
+
+    Examples
+    --------
+    >>> import control
+    >>> from hoverlib import wiener
+    >>> d = wiener.design(control.tf([1.0], [1.0, 1.0]), control.tf([1.0], [1.0, 2.0]), 0.1, lam=0.01)
+    >>> d.stable, round(d.margins.phase_margin) > 45
+    (True, True)
     """
     lam = check_lam(lam)
     H = optimal_h(P, D, M, lam)
@@ -273,7 +326,7 @@ def design(P: object, D: object, M: object, lam: float = 0.0) -> Design:
     hmp = control.minreal(control.tf(poly_mul(nH, dP, nM), poly_mul(dH, nP, dM)), verbose=False)  # H M / P
     u_var = h2_norm2(Hs * Ds) + (h2_norm2(_modal(hmp)) if _proper(hmp) else math.inf)
     cost = g_var + (lam * u_var if lam > 0 else 0.0)
-    return Design(lam=lam, H=H, C=C, g_var=g_var, u_var=u_var, cost=cost)
+    return Design(lam=lam, H=H, C=C, g_var=g_var, u_var=u_var, cost=cost, P=P, D=D, M=M, actuator=actuator)
 
 
 def _proper(sys: control.TransferFunction) -> bool:
