@@ -4,7 +4,8 @@ One table, one row per case: the call, the exception type and a pattern the
 message must match (so the error *names* the problem: the argument, the row,
 the value). Nothing may be silently dropped, clipped or returned as NaN.
 
-``lti`` and ``ident`` have their own tables (their issue); every other module
+The general layers (``lti``, ``ident``, ``wiener``, ``ride``) and ``craft.sea``
+have their tables beside their tests (``tests/lti/`` ...); every other module
 is here. To add rows for your module, append ``Case(...)`` entries to
 ``CASES`` (keep them grouped by module); ``call`` receives a temporary folder
 for CSV cases.
@@ -639,389 +640,6 @@ CASES: list[Case] = [
         "heave.rms_reduction.unstable",
         lambda p: heave.rms_reduction(_UNSTABLE, heave.flat_plate_heave(), [25.0]),
         r"sys is not stable",
-    ),
-    # ------------------------------------------------------------------ sea (Chapter 8: Eq 8.15, Table 8.1 filters)
-    Case("sea.pierson_moskowitz.nan", lambda p: sea.pierson_moskowitz([1.0, NAN], 1.0), r"omega .* non-finite value"),
-    Case(
-        "sea.pierson_moskowitz.zero_frequency",
-        lambda p: sea.pierson_moskowitz([0.0, 1.0], 1.0),
-        r"omega \(rad/s\) must be positive",
-    ),
-    Case("sea.pierson_moskowitz.empty", lambda p: sea.pierson_moskowitz([], 1.0), r"omega \(rad/s\) is empty"),
-    Case(
-        "sea.pierson_moskowitz.zero_height",
-        lambda p: sea.pierson_moskowitz([1.0], 0.0),
-        r"h_w \(significant wave height, m\) must be positive and finite, got 0.0",
-    ),
-    Case("sea.peak_frequency.negative_height", lambda p: sea.peak_frequency(-1.0), r"h_w .* must be positive"),
-    Case("sea.spectral_variance.nan_height", lambda p: sea.spectral_variance(NAN), r"h_w .* got nan"),
-    Case(
-        "sea.spectral_variance.convention",
-        lambda p: sea.spectral_variance(1.0, "per second"),
-        r"convention must be one of",
-    ),
-    Case(
-        "sea.significant_wave_height.unstable",
-        lambda p: sea.significant_wave_height(_UNSTABLE),
-        r"pole in the closed right half-plane",
-    ),
-    Case(
-        "sea.significant_wave_height.improper",
-        lambda p: sea.significant_wave_height(_IMPROPER),
-        r"must be strictly proper",
-    ),
-    Case(
-        "sea.significant_wave_height.negative_spectrum",
-        lambda p: sea.significant_wave_height(lambda w: -np.ones_like(w)),
-        r"a spectral density must be finite and non-negative",
-    ),
-    Case(
-        "sea.significant_wave_height.not_a_spectrum",
-        lambda p: sea.significant_wave_height(3.0),
-        r"spectrum must be a callable of omega or a control.TransferFunction",
-    ),
-    Case("sea.sea_filter.beaufort_3", lambda p: sea.sea_filter(3), r"beaufort must be one of Table 8.1's"),
-    Case("sea.sea_filter.fraction", lambda p: sea.sea_filter(4.5), r"got 4.5"),
-    Case("sea.filter_tf.short", lambda p: sea.filter_tf([1.0, 2.0]), r"coefficients must be 5 finite numbers"),
-    Case("sea.filter_tf.nan", lambda p: sea.filter_tf([1.0, NAN, 1, 1, 1]), r"coefficients must be 5 finite numbers"),
-    Case("sea.filter_tf.form", lambda p: sea.filter_tf([1.0, 1, 1, 1, 1], form="s5"), r"form must be one of"),
-    Case("sea.default_omega.zero_height", lambda p: sea.default_omega(0.0), r"h_w .* must be positive"),
-    Case(
-        "sea.fit_error.negative_frequency",
-        lambda p: sea.fit_error([1.0, 1, 1, 1, 1], 1.0, [-1.0, 1.0]),
-        r"omega \(rad/s\) must be positive",
-    ),
-    Case("sea.fit_error.criterion", lambda p: sea.fit_error([1.0, 1, 1, 1, 1], 1.0, criterion="abs"), r"criterion"),
-    Case("sea.fit_sea_filter.zero_height", lambda p: sea.fit_sea_filter(0.0), r"h_w .* must be positive"),
-    Case(
-        "sea.fit_sea_filter.unstable_x0",
-        lambda p: sea.fit_sea_filter(1.0, x0=[1.0, -1.0, 1, 1, 1], multistart=False),
-        r"x0 .* is not a stable quartic with positive gain",
-    ),
-    Case("sea.fit_sea_filter.empty_omega", lambda p: sea.fit_sea_filter(1.0, omega=[]), r"omega \(rad/s\) is empty"),
-    Case(
-        "sea.fit_sea_filter.no_start",
-        lambda p: sea.fit_sea_filter(1.0, multistart=False),
-        r"multistart=False needs a start x0",
-    ),
-    # ------------------------------------------------------------------ wiener (Appendix G, Chapter 8's designs)
-    Case("wiener.h2_norm2.unstable", lambda p: wiener.h2_norm2(_UNSTABLE), r"not stable .* no mean square"),
-    Case("wiener.h2_norm2.improper", lambda p: wiener.h2_norm2(_IMPROPER), r"non-proper"),
-    Case(
-        "wiener.h2_norm2.nan", lambda p: wiener.h2_norm2(control.tf([NAN], [1.0, 1.0])), r"NaN or infinite coefficient"
-    ),
-    Case("wiener.h2_norm2.discrete", lambda p: wiener.h2_norm2(_DISCRETE), r"sys must be continuous-time"),
-    Case("wiener.h2_norm2.not_a_system", lambda p: wiener.h2_norm2("G"), r"sys must be a control.TransferFunction"),
-    Case(
-        "wiener.spectral_factor.odd",
-        lambda p: wiener.spectral_factor([1.0, 0.0], [1.0, 0.0, 1.0]),
-        r"numerator has odd degree 1: not even in s",
-    ),
-    Case(
-        "wiener.spectral_factor.negative",
-        lambda p: wiener.spectral_factor([-1.0], [1.0, 0.0, -1.0]),
-        r"numerator is not positive on the imaginary axis",
-    ),
-    Case(
-        "wiener.spectral_factor.axis_zero",
-        lambda p: wiener.spectral_factor([1.0], [1.0, 0.0, 0.0]),
-        r"denominator vanishes on the imaginary axis",
-    ),
-    Case("wiener.spectral_factor.empty", lambda p: wiener.spectral_factor([], [1.0]), r"numerator is zero"),
-    Case(
-        "wiener.causal_part.axis_pole",
-        lambda p: wiener.causal_part(control.tf([1.0], [1.0, 0.0, 1.0])),
-        r"pole on the imaginary axis",
-    ),
-    Case("wiener.causal_part.not_a_system", lambda p: wiener.causal_part([1.0]), r"X must be a control"),
-    Case(
-        "wiener.optimal_h.unstable_plant",
-        lambda p: wiener.optimal_h(_UNSTABLE, _SEA4, _NOISE),
-        r"P is not stable: pole\(s\) \[1.0\]",
-    ),
-    Case(
-        "wiener.optimal_h.improper_sea",
-        lambda p: wiener.optimal_h(_PLANT, _IMPROPER, _NOISE),
-        r"D is improper",
-    ),
-    Case(
-        "wiener.optimal_h.plant_zero_at_origin",
-        lambda p: wiener.optimal_h(heave.flat_plate_plant(), _SEA4, _NOISE),
-        r"P has zero\(s\) .* in the closed right half-plane",
-    ),
-    Case(
-        "wiener.optimal_h.negative_lambda",
-        lambda p: wiener.optimal_h(_PLANT, _SEA4, _NOISE, -1.0),
-        r"lam \(Lagrange multiplier\) must be finite and non-negative",
-    ),
-    Case(
-        "wiener.optimal_h.no_noise",
-        lambda p: wiener.optimal_h(_PLANT, _SEA4, 0.0),
-        r"M \(noise level\) must be finite and non-zero",
-    ),
-    Case("wiener.optimal_h.not_a_system", lambda p: wiener.optimal_h("P", _SEA4, _NOISE), r"P must be a control"),
-    Case("wiener.noncausal_h.nan_lambda", lambda p: wiener.noncausal_h(_PLANT, _SEA4, _NOISE, NAN), r"lam .* got nan"),
-    Case(
-        "wiener.controller.unit_h",
-        lambda p: wiener.controller(_PLANT, control.tf([1.0], [1.0])),
-        r"H = 1 identically: no finite controller",
-    ),
-    Case("wiener.design.negative_lambda", lambda p: wiener.design(_PLANT, _SEA4, _NOISE, -1.0), r"lam .* non-negative"),
-    Case("wiener.thesis_controller.nan_gain", lambda p: wiener.thesis_controller(NAN), r"gain K must be finite"),
-    Case(
-        "wiener.thesis_controller.zero_pole", lambda p: wiener.thesis_controller(1.0, 0.0), r"pole a must be positive"
-    ),
-    Case(
-        "wiener.white_noise.not_a_generator",
-        lambda p: wiener.white_noise(1, 10, 0.1),
-        r"rng must be a numpy.random.Generator",
-    ),
-    Case(
-        "wiener.white_noise.zero_dt",
-        lambda p: wiener.white_noise(np.random.default_rng(1), 10, 0.0),
-        r"dt must be positive and finite",
-    ),
-    Case(
-        "wiener.white_noise.fraction",
-        lambda p: wiener.white_noise(np.random.default_rng(1), 2.5, 0.1),
-        r"n must be a positive integer",
-    ),
-    Case(
-        "wiener.loop.not_a_controller",
-        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, "C"),
-        r"C must be a transfer function or a number",
-    ),
-    Case("wiener.loop.improper_controller", lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, _IMPROPER), r"non-proper"),
-    Case(
-        "wiener.Loop.cost_negative_lambda",
-        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, wiener.thesis_controller(1.0)).cost(-1.0),
-        r"lam .* non-negative",
-    ),
-    Case(
-        "wiener.Loop.simulate_shapes",
-        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, wiener.thesis_controller(1.0)).simulate(
-            np.linspace(0, 1, 11), np.zeros(11), np.zeros(10)
-        ),
-        r"same length",
-    ),
-    Case(
-        "wiener.Loop.g_mean_square_sd_zero",
-        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, wiener.thesis_controller(1.0)).g_mean_square_sd(0.0),
-        r"duration must be positive and finite",
-    ),
-    Case(
-        "wiener.lqg_controller.lambda_zero",
-        lambda p: wiener.lqg_controller(_PLANT, _SEA4, _NOISE, 0.0),
-        r"lam = 0 with a strictly proper P: .* singular",
-    ),
-    Case(
-        "wiener.lqg_controller.unstable_sea",
-        lambda p: wiener.lqg_controller(_PLANT, _UNSTABLE, _NOISE, 0.01),
-        r"D is not stable",
-    ),
-    # ------------------------------------------------------------------ ride (Chapter 9: ISO 2631, Eqs 9.1-9.3)
-    Case(
-        "ride.load_iso2631_1974_levels.header_only",
-        lambda p: ride.load_iso2631_1974_levels(_csv(p, "iso2631_1974_fdp_levels.csv", lambda L: L[:1])),
-        r"expected 9 data rows",
-    ),
-    Case(
-        "ride.load_iso2631_1974_levels.nan",
-        lambda p: ride.load_iso2631_1974_levels(
-            _csv(p, "iso2631_1974_fdp_levels.csv", lambda L: _cell(L, 1, 2, "nan"))
-        ),
-        r"line 2 .*column a_flat_m_s2: 'nan' is not a number",
-    ),
-    Case(
-        "ride.load_iso2631_1997_parameters.header_only",
-        lambda p: ride.load_iso2631_1997_parameters(_csv(p, "iso2631_1997_weighting_parameters.csv", lambda L: L[:1])),
-        r"expected 3 data rows",
-    ),
-    Case(
-        "ride.load_iso2631_1997_factors.header_only",
-        lambda p: ride.load_iso2631_1997_factors(_csv(p, "iso2631_1997_weighting_factors.csv", lambda L: L[:1])),
-        r"expected 61 data rows",
-    ),
-    Case(
-        "ride.load_iso2631_1997_factors.negative",
-        lambda p: ride.load_iso2631_1997_factors(
-            _csv(p, "iso2631_1997_weighting_factors.csv", lambda L: _cell(L, 1, 3, "-5"))
-        ),
-        r"column factor_x1000: -5 must be greater than 0",
-    ),
-    Case(
-        "ride.load_iso2631_1997_comfort.text",
-        lambda p: ride.load_iso2631_1997_comfort(_csv(p, "iso2631_1997_comfort.csv", lambda L: _cell(L, 1, 1, "abc"))),
-        r"column lower_m_s2: 'abc' is not a number",
-    ),
-    Case("ride.iso2631_1974_fdp.nan", lambda p: ride.iso2631_1974_fdp([1.0, NAN], 8), r"f_hz contains NaN or inf"),
-    Case(
-        "ride.iso2631_1974_fdp.below_1_hz",
-        lambda p: ride.iso2631_1974_fdp([0.5], 8),
-        r"f_hz = 0.5 Hz is outside the ISO 2631:1974 curves \(1-80 Hz\)",
-    ),
-    Case(
-        "ride.iso2631_1974_fdp.zero_exposure",
-        lambda p: ride.iso2631_1974_fdp([4.0], 0.0),
-        r"exposure_h must be positive",
-    ),
-    Case(
-        "ride.iso2631_1974_fdp.long_exposure",
-        lambda p: ride.iso2631_1974_fdp([4.0], 48),
-        r"exposure_h = 48 h is outside the ISO 2631:1974 exposure times",
-    ),
-    Case("ride.iso2631_1974_exposure_limit.empty", lambda p: ride.iso2631_1974_exposure_limit([], 8), r"f_hz is empty"),
-    Case(
-        "ride.iso2631_1974_reduced_comfort.nan_exposure",
-        lambda p: ride.iso2631_1974_reduced_comfort([4.0], NAN),
-        r"exposure_h contains NaN",
-    ),
-    Case(
-        "ride.allowable_exposure_1974.shapes",
-        lambda p: ride.allowable_exposure_1974([1.0, 2.0], [0.1]),
-        r"f_hz has 2 bands but a_rms_m_s2 has 1",
-    ),
-    Case(
-        "ride.allowable_exposure_1974.negative",
-        lambda p: ride.allowable_exposure_1974([1.0, 2.0], [0.1, -0.1]),
-        r"a_rms_m_s2 must not be negative",
-    ),
-    Case(
-        "ride.allowable_exposure_1974.below_range",
-        lambda p: ride.allowable_exposure_1974([0.5, 4.0], [0.1, 0.1]),
-        r"band\(s\) at \[0.5\] Hz lie outside the 1974 curves",
-    ),
-    Case(
-        "ride.allowable_exposure_1974.boundary",
-        lambda p: ride.allowable_exposure_1974([4.0], [0.1], boundary="x"),
-        r"boundary must be one of",
-    ),
-    Case("ride.weighting.unknown", lambda p: ride.weighting("Wz"), r"unknown weighting 'Wz'", ValueError),
-    Case(
-        "ride.Weighting.negative_frequency",
-        lambda p: ride.Weighting("x", -1, 0.7, 100, 0.7, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91),
-        r"f1 must be a positive, finite frequency",
-    ),
-    Case(
-        "ride.Weighting.half_step",
-        lambda p: ride.Weighting("x", 0.4, 0.7, 100, 0.7, 12.5, 12.5, 0.63, 2.37, 0.91, math.inf, 0.91),
-        r"f5 and f6 must both be finite or both inf",
-    ),
-    Case("ride.wk.zero_frequency", lambda p: ride.wk([0.0]), r"f_hz must be positive, got a minimum of 0"),
-    Case("ride.wf.nan", lambda p: ride.wf([NAN]), r"f_hz contains NaN"),
-    Case(
-        "ride.weighted_rms.shapes",
-        lambda p: ride.weighted_rms(_F_GRID, np.ones(49)),
-        r"psd has shape \(49,\) but f_hz has \(50,\)",
-    ),
-    Case(
-        "ride.weighted_rms.decreasing_grid",
-        lambda p: ride.weighted_rms(_F_GRID[::-1], np.ones(50)),
-        r"f_hz must be strictly increasing",
-    ),
-    Case(
-        "ride.weighted_rms.limits",
-        lambda p: ride.weighted_rms(_F_GRID, np.ones(50), f_low=20.0),
-        r"integration limits \[20, 10\] Hz must lie inside the grid",
-    ),
-    Case(
-        "ride.weighted_rms.weighting",
-        lambda p: ride.weighted_rms(_F_GRID, np.ones(50), "sideways"),
-        r"unknown weighting 'sideways'",
-    ),
-    Case("ride.vdv.shapes", lambda p: ride.vdv([0.0, 1.0, 2.0], [0.0, 1.0]), r"t_s and a must be 1-D of one length"),
-    Case("ride.vdv.empty", lambda p: ride.vdv([], []), r"t_s is empty"),
-    Case("ride.msdv.nan_time", lambda p: ride.msdv([0.0, NAN, 2.0], [0.0, 1.0, 0.0]), r"t_s contains NaN"),
-    Case(
-        "ride.vdv_gaussian.negative",
-        lambda p: ride.vdv_gaussian(-1.0, 10.0),
-        r"a_w_rms must be finite and non-negative",
-    ),
-    Case("ride.msdv_stationary.zero_duration", lambda p: ride.msdv_stationary(1.0, 0.0), r"duration_s must be finite"),
-    Case("ride.motion_sickness_incidence.nan", lambda p: ride.motion_sickness_incidence(NAN), r"msdv must be finite"),
-    Case("ride.comfort_reactions.negative", lambda p: ride.comfort_reactions(-0.1), r"a_w_rms must be finite"),
-    Case("ride.third_octave_bands.reversed", lambda p: ride.third_octave_bands(10.0, 1.0), r"f_min_hz = 10 is above"),
-    Case("ride.third_octave_bands.zero", lambda p: ride.third_octave_bands(0.0, 1.0), r"band limits must be positive"),
-    Case(
-        "ride.third_octave_spectrum.resolution",
-        lambda p: ride.third_octave_spectrum(_T_REC, np.sin(_T_REC), f_min_hz=1, f_max_hz=10, resolution=0),
-        r"resolution \(frequency bins per band\) must be a positive integer",
-    ),
-    Case(
-        "ride.third_octave_spectrum.nyquist",
-        lambda p: ride.third_octave_spectrum(_T_REC, np.sin(_T_REC), f_min_hz=1, f_max_hz=1000),
-        r"beyond the Nyquist frequency",
-    ),
-    Case(
-        "ride.third_octave_spectrum.uneven",
-        lambda p: ride.third_octave_spectrum(np.r_[_T_REC[:10], _T_REC[11:]], np.zeros(2000), f_min_hz=1, f_max_hz=10),
-        r"t_s must be uniformly spaced and increasing",
-    ),
-    Case(
-        "ride.third_octave_spectrum.nan",
-        lambda p: ride.third_octave_spectrum(_T_REC, np.full(2001, NAN), f_min_hz=1, f_max_hz=10),
-        r"a contains NaN",
-    ),
-    Case(
-        "ride.scale_frequency.zero",
-        lambda p: ride.scale_frequency(heave.flat_plate_heave(), 0.0),
-        r"factor must be finite and positive",
-    ),
-    Case("ride.scale_frequency.not_a_system", lambda p: ride.scale_frequency("G", 2.0), r"sys must be a control"),
-    Case("ride.scale_frequency.discrete", lambda p: ride.scale_frequency(_DISCRETE, 2.0), r"must be continuous-time"),
-    Case(
-        "ride.FroudeScaling.zero_scale", lambda p: ride.FroudeScaling(0.0, 9.81), r"scale must be finite and positive"
-    ),
-    Case(
-        "ride.FroudeScaling.from_lift_balance_nan_area",
-        lambda p: ride.FroudeScaling.from_lift_balance(0.19, 2.0, NAN, 69.4, 9.81),
-        r"area_m2 must be finite and positive",
-    ),
-    Case(
-        "ride.ride_discomfort_index.shapes",
-        lambda p: ride.ride_discomfort_index(_F_GRID, np.ones(49), np.ones(50)),
-        r"transmissibility has shape \(49,\) but f_hz has \(50,\)",
-    ),
-    Case(
-        "ride.ride_discomfort_index.negative_sea",
-        lambda p: ride.ride_discomfort_index(_F_GRID, np.ones(50), -np.ones(50)),
-        r"sea_psd must not be negative",
-    ),
-    Case(
-        "ride.ride_discomfort_index.limits",
-        lambda p: ride.ride_discomfort_index(_F_GRID, np.ones(50), np.ones(50), f_low=5, f_t=2),
-        r"limits f_low = 5 Hz, f_t = 2 Hz must satisfy",
-    ),
-    Case(
-        "ride.ride_discomfort_index.nan",
-        lambda p: ride.ride_discomfort_index(_F_GRID, np.full(50, NAN), np.ones(50)),
-        r"transmissibility contains NaN",
-    ),
-    Case("ride.TransferChain.empty", lambda p: ride.TransferChain([]), r"needs at least one block"),
-    Case(
-        "ride.TransferChain.not_a_block",
-        lambda p: ride.TransferChain([("a", 3.0)]),
-        r"block 'a' must be a control.TransferFunction or a callable",
-    ),
-    Case(
-        "ride.TransferChain.discrete",
-        lambda p: ride.TransferChain([("a", _DISCRETE)]),
-        r"block 'a' must be continuous-time",
-    ),
-    Case(
-        "ride.TransferChain.negative_modulus",
-        lambda p: ride.TransferChain([("a", lambda f: -f)]).magnitude([1.0]),
-        r"block 'a' must return one non-negative modulus per frequency",
-    ),
-    Case(
-        "ride.TransferChain.total_of_modulus",
-        lambda p: ride.TransferChain([("a", lambda f: f)]).total(),
-        r"are modulus functions: the chain has no rational G\(s\)",
-    ),
-    Case(
-        "ride.TransferChain.response_shapes",
-        lambda p: ride.TransferChain([("a", control.tf([1.0], [1.0, 1.0]))]).response_psd(_F_GRID, np.ones(49)),
-        r"input_psd has shape \(49,\) but f_hz has \(50,\)",
     ),
     # ------------------------------------------------------------------ rebuild.ch5 (Chapter 5 rows)
     Case(
@@ -2087,6 +1705,8 @@ OWN_TABLES = {
     # the modules lti and ident were split into (core)
     "chain", "experiment", "factors", "parametrisation", "partial_fractions", "realisation", "reference",
     "start_estimate", "uncertainty",
+    # the general layers and craft.sea: their tables are beside their tests (tests/wiener/, tests/ride/, tests/craft/)
+    "sea", "wiener", "ride", "spectral_factorisation", "feedback_system", "lqg",
 }  # fmt: skip
 #: modules that landed after this table was written, whose owners are to add their rows here
 #: (module -> owner); a module in neither CASES nor PENDING fails the test below
@@ -2142,11 +1762,16 @@ LEAF_TO_ID = {
     "craft.heave.waves": "solid_waves",
     "craft.lumped_parameter": "lumped_parameter",
     "craft.sea": "sea",
+    "craft.sea.filters": "sea",
+    "craft.sea.spectrum": "sea",
     "craft.static": "static",
     "craft.surrogate": "surrogate",
     "craft.transmission_line": "transmission_line",
     "heave": "heave",
     "ident.chain": "chain",
+    "ident.costs": "ident",
+    "ident.problem": "ident",
+    "ident.summary": "uncertainty",
     "ident.experiment": "experiment",
     "ident.fit": "ident",
     "ident.parametrisation": "parametrisation",
@@ -2159,6 +1784,8 @@ LEAF_TO_ID = {
     "ledger.registry": "replication",
     "ledger.report": "report",
     "ledger.rows": "replication",
+    "lti.checks": "lti",
+    "lti.discretisation": "lti",
     "lti.factors": "factors",
     "lti.fractions": "partial_fractions",
     "lti.realisation": "realisation",
@@ -2183,6 +1810,8 @@ LEAF_TO_ID = {
     "whatif": "whatif",
     "wiener.feedback_system": "feedback_system",
     "wiener.lqg": "lqg",
+    "wiener.margins": "wiener",
+    "wiener.noise": "wiener",
     "wiener.optimal": "wiener",
     "wiener.spectral_factorisation": "spectral_factorisation",
     "tables": "tables",

@@ -185,3 +185,208 @@ def test_lqg_at_lam_zero_says_why() -> None:
 def test_bad_input_helpers(call, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         call()
+
+
+# --------------------------------------------------------------------------- bad input
+NAN = math.nan
+_UNSTABLE = control.tf([1.0], [1.0, -1.0])  # a pole at s = +1
+_IMPROPER = control.tf([1.0, 0.0, 0.0], [1.0, 1.0])  # numerator degree 2 over degree 1
+_DISCRETE = control.tf([1.0], [1.0, 0.5], 0.1)  # discrete-time, dt = 0.1 s
+_PLANT = heave.flat_plate_heave()  # a second-order plant (Eq 7.11)
+_SEA4 = sea.sea_filter(4)  # a fourth-order sea filter (Table 8.1, Beaufort 4)
+_NOISE = math.sqrt(0.001)  # a constant measurement-noise level
+
+
+#: Each bad input raises the error class and a message naming the problem (a key phrase of it).
+BAD_INPUT = [
+    pytest.param(
+        lambda p: wiener.h2_norm2(_UNSTABLE),
+        ValueError,
+        r"not stable .* no mean square",
+        id="wiener.h2_norm2.unstable",
+    ),
+    pytest.param(lambda p: wiener.h2_norm2(_IMPROPER), ValueError, r"non-proper", id="wiener.h2_norm2.improper"),
+    pytest.param(
+        lambda p: wiener.h2_norm2(control.tf([NAN], [1.0, 1.0])),
+        ValueError,
+        r"NaN or infinite coefficient",
+        id="wiener.h2_norm2.nan",
+    ),
+    pytest.param(
+        lambda p: wiener.h2_norm2(_DISCRETE),
+        ValueError,
+        r"sys must be continuous-time",
+        id="wiener.h2_norm2.discrete",
+    ),
+    pytest.param(
+        lambda p: wiener.h2_norm2("G"),
+        ValueError,
+        r"sys must be a control.TransferFunction",
+        id="wiener.h2_norm2.not_a_system",
+    ),
+    pytest.param(
+        lambda p: wiener.spectral_factor([1.0, 0.0], [1.0, 0.0, 1.0]),
+        ValueError,
+        r"numerator has odd degree 1: not even in s",
+        id="wiener.spectral_factor.odd",
+    ),
+    pytest.param(
+        lambda p: wiener.spectral_factor([-1.0], [1.0, 0.0, -1.0]),
+        ValueError,
+        r"numerator is not positive on the imaginary axis",
+        id="wiener.spectral_factor.negative",
+    ),
+    pytest.param(
+        lambda p: wiener.spectral_factor([1.0], [1.0, 0.0, 0.0]),
+        ValueError,
+        r"denominator vanishes on the imaginary axis",
+        id="wiener.spectral_factor.axis_zero",
+    ),
+    pytest.param(
+        lambda p: wiener.spectral_factor([], [1.0]),
+        ValueError,
+        r"numerator is zero",
+        id="wiener.spectral_factor.empty",
+    ),
+    pytest.param(
+        lambda p: wiener.causal_part(control.tf([1.0], [1.0, 0.0, 1.0])),
+        ValueError,
+        r"pole on the imaginary axis",
+        id="wiener.causal_part.axis_pole",
+    ),
+    pytest.param(
+        lambda p: wiener.causal_part([1.0]),
+        ValueError,
+        r"X must be a control",
+        id="wiener.causal_part.not_a_system",
+    ),
+    pytest.param(
+        lambda p: wiener.optimal_h(_UNSTABLE, _SEA4, _NOISE),
+        ValueError,
+        r"P is not stable: pole\(s\) \[1.0\]",
+        id="wiener.optimal_h.unstable_plant",
+    ),
+    pytest.param(
+        lambda p: wiener.optimal_h(_PLANT, _IMPROPER, _NOISE),
+        ValueError,
+        r"D is improper",
+        id="wiener.optimal_h.improper_sea",
+    ),
+    pytest.param(
+        lambda p: wiener.optimal_h(heave.flat_plate_plant(), _SEA4, _NOISE),
+        ValueError,
+        r"P has zero\(s\) .* in the closed right half-plane",
+        id="wiener.optimal_h.plant_zero_at_origin",
+    ),
+    pytest.param(
+        lambda p: wiener.optimal_h(_PLANT, _SEA4, _NOISE, -1.0),
+        ValueError,
+        r"lam \(Lagrange multiplier\) must be finite and non-negative",
+        id="wiener.optimal_h.negative_lambda",
+    ),
+    pytest.param(
+        lambda p: wiener.optimal_h(_PLANT, _SEA4, 0.0),
+        ValueError,
+        r"M \(noise level\) must be finite and non-zero",
+        id="wiener.optimal_h.no_noise",
+    ),
+    pytest.param(
+        lambda p: wiener.optimal_h("P", _SEA4, _NOISE),
+        ValueError,
+        r"P must be a control",
+        id="wiener.optimal_h.not_a_system",
+    ),
+    pytest.param(
+        lambda p: wiener.noncausal_h(_PLANT, _SEA4, _NOISE, NAN),
+        ValueError,
+        r"lam .* got nan",
+        id="wiener.noncausal_h.nan_lambda",
+    ),
+    pytest.param(
+        lambda p: wiener.controller(_PLANT, control.tf([1.0], [1.0])),
+        ValueError,
+        r"H = 1 identically: no finite controller",
+        id="wiener.controller.unit_h",
+    ),
+    pytest.param(
+        lambda p: wiener.design(_PLANT, _SEA4, _NOISE, -1.0),
+        ValueError,
+        r"lam .* non-negative",
+        id="wiener.design.negative_lambda",
+    ),
+    pytest.param(
+        lambda p: wiener.thesis_controller(NAN),
+        ValueError,
+        r"gain K must be finite",
+        id="wiener.thesis_controller.nan_gain",
+    ),
+    pytest.param(
+        lambda p: wiener.thesis_controller(1.0, 0.0),
+        ValueError,
+        r"pole a must be positive",
+        id="wiener.thesis_controller.zero_pole",
+    ),
+    pytest.param(
+        lambda p: wiener.white_noise(1, 10, 0.1),
+        ValueError,
+        r"rng must be a numpy.random.Generator",
+        id="wiener.white_noise.not_a_generator",
+    ),
+    pytest.param(
+        lambda p: wiener.white_noise(np.random.default_rng(1), 10, 0.0),
+        ValueError,
+        r"dt must be positive and finite",
+        id="wiener.white_noise.zero_dt",
+    ),
+    pytest.param(
+        lambda p: wiener.white_noise(np.random.default_rng(1), 2.5, 0.1),
+        ValueError,
+        r"n must be a positive integer",
+        id="wiener.white_noise.fraction",
+    ),
+    pytest.param(
+        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, "C"),
+        ValueError,
+        r"C must be a transfer function or a number",
+        id="wiener.loop.not_a_controller",
+    ),
+    pytest.param(
+        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, _IMPROPER),
+        ValueError,
+        r"non-proper",
+        id="wiener.loop.improper_controller",
+    ),
+    pytest.param(
+        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, wiener.thesis_controller(1.0)).cost(-1.0),
+        ValueError,
+        r"lam .* non-negative",
+        id="wiener.Loop.cost_negative_lambda",
+    ),
+    pytest.param(lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, wiener.thesis_controller(1.0)).simulate(
+            np.linspace(0, 1, 11), np.zeros(11), np.zeros(10)
+        ), ValueError, r"same length", id='wiener.Loop.simulate_shapes'),
+    pytest.param(
+        lambda p: wiener.loop(_PLANT, _SEA4, _NOISE, wiener.thesis_controller(1.0)).g_mean_square_sd(0.0),
+        ValueError,
+        r"duration must be positive and finite",
+        id="wiener.Loop.g_mean_square_sd_zero",
+    ),
+    pytest.param(
+        lambda p: wiener.lqg_controller(_PLANT, _SEA4, _NOISE, 0.0),
+        ValueError,
+        r"lam = 0 with a strictly proper P: .* singular",
+        id="wiener.lqg_controller.lambda_zero",
+    ),
+    pytest.param(
+        lambda p: wiener.lqg_controller(_PLANT, _UNSTABLE, _NOISE, 0.01),
+        ValueError,
+        r"D is not stable",
+        id="wiener.lqg_controller.unstable_sea",
+    ),
+]
+
+
+@pytest.mark.parametrize(("call", "exc", "match"), BAD_INPUT)
+def test_bad_input_names_the_problem(call, exc, match, tmp_path) -> None:  # noqa: ANN001
+    with pytest.raises(exc, match=match):
+        call(tmp_path)

@@ -198,6 +198,40 @@ def test_unstable_plant_data_is_flagged():
     assert not res.success
 
 
+def test_a_fit_that_ends_at_the_stability_bound_is_flagged_naming_the_parameter():
+    """Step data of 9/(s^2 - s + 9): the stable model's best fit is a pair on the imaginary axis (zeta -> 0)."""
+    t = np.arange(4000) * 1e-3
+    u = np.ones_like(t)
+    y = lti.simulate(control.tf([9.0], [1.0, -1.0, 9.0]), t, u)
+    with pytest.warns(ident.UnstableDataWarning, match="stability bound"):
+        res = ident.fit_tf([(t, u, y)], 0, 2)
+    assert not res.success
+    assert "'ln zeta_1'" in res.message and "damping ratio of pole pair 1" in res.message
+    zeta = res.summary().table.loc["pole pair 1: zeta", "value"]
+    assert zeta < 1e-6  # the bound the search ended on
+
+
+def test_a_chain_fit_that_ends_at_the_stability_bound_is_flagged():
+    t = np.arange(3000) * 1e-3
+    u = np.ones_like(t)
+    g1, g2 = control.tf([10.0], [1.0, 10.0]), control.tf([9.0], [1.0, -1.0, 9.0])
+    e = Experiment(t, u, {"y1": lti.simulate(g1, t, u), "y2": lti.simulate(g1 * g2, t, u)})
+    with pytest.warns(ident.UnstableDataWarning, match="stability bound"):
+        res = ident.fit_chain(e, [None, (0, 2)], known={0: g1})
+    assert not res.success and "block 1: parameter 'ln zeta_1'" in res.message
+
+
+def test_a_lightly_damped_stable_fit_is_not_at_the_bound():
+    """zeta = 0.02 over a 4 s record (decay zeta omega T = 0.24) is far from the bound of 1e-3."""
+    t = np.arange(4000) * 1e-3
+    u = np.ones_like(t)
+    y = lti.simulate(control.tf([9.0], [1.0, 0.12, 9.0]), t, u)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ident.UnstableDataWarning)
+        res = ident.fit_tf([(t, u, y)], 0, 2)
+    assert res.success
+
+
 def test_stable_noisy_data_is_not_flagged():
     e = _data(FLAT, n=500, inp="random", noise=0.05, seed=4)
     with warnings.catch_warnings():
@@ -318,3 +352,100 @@ def test_fit_chain_bad_input(call, match):
 def test_parametrisation_bad_input(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+# --------------------------------------------------------------------------- summaries in the user's terms
+
+#: A model with a real zero and a complex pole pair: DC gain 2, zero at -4, omega_n = 3 rad/s, zeta = 0.2
+TRUTH = control.tf([4.5, 18.0], [1.0, 1.2, 9.0])
+
+
+def _noisy(sys, seed: int, noise: float = 0.01):
+    t = np.arange(600) * 0.01
+    u = np.ones_like(t)
+    rng = np.random.default_rng(seed)
+    return Experiment(t, u, lti.simulate(sys, t, u) + rng.normal(0.0, noise, t.size))
+
+
+def test_summary_names_the_users_quantities_with_sd_and_intervals():
+    res = ident.fit_tf(_noisy(TRUTH, 3), 1, 2)
+    s = res.summary()
+    tab = s.table
+    assert list(tab.index) == ["DC gain", "pole pair 1: omega_n", "pole pair 1: zeta", "zero 1"]
+    truth = {"DC gain": 2.0, "pole pair 1: omega_n": 3.0, "pole pair 1: zeta": 0.2, "zero 1": -4.0}
+    for name, value in truth.items():
+        r = tab.loc[name]
+        assert r["sd"] > 0
+        assert abs(r["value"] - value) < 4 * r["sd"], name  # the truth within 4 s.d.
+        z = (r["upper"] - r["value"]) / r["sd"]
+        assert z == pytest.approx(1.959964, rel=1e-5) and r["lower"] < r["value"] < r["upper"]
+    # the covariance of the quantities and of the parameters, named, consistent with the s.d.
+    assert list(s.covariance.index) == list(tab.index) == list(s.covariance.columns)
+    np.testing.assert_allclose(np.sqrt(np.diag(s.covariance)), tab["sd"], rtol=1e-12)
+    np.testing.assert_allclose(s.covariance, s.covariance.T, rtol=1e-12)
+    assert list(s.parameters.index) == res.names == ["K", "tau_1", "ln omega_1", "ln zeta_1"]
+    np.testing.assert_array_equal(s.parameter_covariance.to_numpy(), res.cov)
+    # the same s.d. as the delta method on the factored form (the idiom it replaces)
+    sd_wn = res.sd(lambda m: m.printed().pole_quadratics()[0][1] ** 0.5)
+    assert tab.loc["pole pair 1: omega_n", "sd"] == pytest.approx(sd_wn, rel=1e-6)
+    wide = res.summary(level=0.99).table
+    assert (wide["upper"] - wide["value"]).iloc[0] / tab["sd"].iloc[0] == pytest.approx(2.575829, rel=1e-5)
+    text = str(s)
+    assert text.splitlines()[0] == "fit: converged" and "95 % interval" in text and "pole pair 1: zeta" in text
+
+
+def test_summary_sd_matches_the_spread_over_noise_realisations():
+    """The summary's s.d. of omega_n is the scatter of omega_n over independent noisy records (to sampling error)."""
+    key = "pole pair 1: omega_n"
+    wn = [ident.fit_tf(_noisy(TRUTH, seed, 0.03), 1, 2).summary().table.loc[key] for seed in range(40)]
+    spread = np.std([r["value"] for r in wn], ddof=1)
+    predicted = np.mean([r["sd"] for r in wn])
+    assert spread == pytest.approx(predicted, rel=0.35)  # 40 samples: the s.d. of a sample s.d. is about 11 %
+
+
+def test_summary_of_a_chain_fit_names_each_block():
+    t = np.arange(400) * 0.003
+    u = np.ones_like(t)
+    g1, g2 = control.tf([10.0], [1.0, 10.0]), control.tf([676.0], [1.0, 10.92, 676.0])
+    rng = np.random.default_rng(2)
+    e = Experiment(t, u, {"y1": lti.simulate(g1, t, u) + rng.normal(0, 0.005, t.size),
+                          "y2": lti.simulate(g1 * g2, t, u) + rng.normal(0, 0.005, t.size)})  # fmt: skip
+    res = ident.fit_chain(e, [(0, 1), (0, 2)])
+    tab = res.summary().table
+    assert list(tab.index) == ["G_1 (y1): DC gain", "G_1 (y1): pole 1", "G_2 (y2): DC gain",
+                               "G_2 (y2): pole pair 1: omega_n", "G_2 (y2): pole pair 1: zeta"]  # fmt: skip
+    wn = tab.loc["G_2 (y2): pole pair 1: omega_n"]
+    assert abs(wn["value"] - 26.0) < 4 * wn["sd"]
+    assert res.names[0] == "G_1 (y1): K"
+
+
+def test_summary_bad_level():
+    res = ident.fit_tf(_noisy(TRUTH, 3), 1, 2)
+    with pytest.raises(ValueError, match="level must be a confidence level"):
+        res.summary(level=95)
+
+
+def test_plots_with_residuals():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    res = ident.fit_tf([_noisy(TRUTH, 3), _noisy(TRUTH, 4)], 1, 2)
+    axes = res.plot(residuals=True)
+    assert len(axes) == 4
+    line = axes[1].get_lines()[0]
+    np.testing.assert_allclose(line.get_ydata() * np.max(np.abs(res.experiments[0].y)), res.residuals()[0])
+    assert len(res.plot()) == 2
+    with pytest.raises(ValueError, match="this plot needs 4"):
+        res.plot(axes=axes[:2], residuals=True)
+    plt.close("all")
+    t = np.arange(300) * 0.004
+    u = np.ones_like(t)
+    g1, g2 = control.tf([10.0], [1.0, 10.0]), control.tf([676.0], [1.0, 10.92, 676.0])
+    e = Experiment(t, u, {"y1": lti.simulate(g1, t, u), "y2": lti.simulate(g1 * g2, t, u)})
+    ch = ident.fit_chain(e, [None, (0, 2)], known={0: g1})
+    main, res_ax = ch.plot(residuals=True)
+    assert len(res_ax.get_lines()) == 3  # two residuals and the zero line
+    np.testing.assert_allclose(res_ax.get_lines()[1].get_ydata(), ch.residuals()[1])
+    plt.close("all")

@@ -159,3 +159,153 @@ def test_fit_bad_input(kwargs: dict, match: str) -> None:
 def test_bad_input(call, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         call()
+
+
+# --------------------------------------------------------------------------- bad input
+NAN = math.nan
+_UNSTABLE = control.tf([1.0], [1.0, -1.0])  # a pole at s = +1
+_IMPROPER = control.tf([1.0, 0.0, 0.0], [1.0, 1.0])  # numerator degree 2 over degree 1
+
+
+#: Each bad input raises the error class and a message naming the problem (a key phrase of it).
+BAD_INPUT = [
+    pytest.param(
+        lambda p: sea.pierson_moskowitz([1.0, NAN], 1.0),
+        ValueError,
+        r"omega .* non-finite value",
+        id="sea.pierson_moskowitz.nan",
+    ),
+    pytest.param(
+        lambda p: sea.pierson_moskowitz([0.0, 1.0], 1.0),
+        ValueError,
+        r"omega \(rad/s\) must be positive",
+        id="sea.pierson_moskowitz.zero_frequency",
+    ),
+    pytest.param(
+        lambda p: sea.pierson_moskowitz([], 1.0),
+        ValueError,
+        r"omega \(rad/s\) is empty",
+        id="sea.pierson_moskowitz.empty",
+    ),
+    pytest.param(
+        lambda p: sea.pierson_moskowitz([1.0], 0.0),
+        ValueError,
+        r"h_w \(significant wave height, m\) must be positive and finite, got 0.0",
+        id="sea.pierson_moskowitz.zero_height",
+    ),
+    pytest.param(
+        lambda p: sea.peak_frequency(-1.0),
+        ValueError,
+        r"h_w .* must be positive",
+        id="sea.peak_frequency.negative_height",
+    ),
+    pytest.param(
+        lambda p: sea.spectral_variance(NAN),
+        ValueError,
+        r"h_w .* got nan",
+        id="sea.spectral_variance.nan_height",
+    ),
+    pytest.param(
+        lambda p: sea.spectral_variance(1.0, "per second"),
+        ValueError,
+        r"convention must be one of",
+        id="sea.spectral_variance.convention",
+    ),
+    pytest.param(
+        lambda p: sea.significant_wave_height(_UNSTABLE),
+        ValueError,
+        r"pole in the closed right half-plane",
+        id="sea.significant_wave_height.unstable",
+    ),
+    pytest.param(
+        lambda p: sea.significant_wave_height(_IMPROPER),
+        ValueError,
+        r"must be strictly proper",
+        id="sea.significant_wave_height.improper",
+    ),
+    pytest.param(
+        lambda p: sea.significant_wave_height(lambda w: -np.ones_like(w)),
+        ValueError,
+        r"a spectral density must be finite and non-negative",
+        id="sea.significant_wave_height.negative_spectrum",
+    ),
+    pytest.param(
+        lambda p: sea.significant_wave_height(3.0),
+        ValueError,
+        r"spectrum must be a callable of omega or a control.TransferFunction",
+        id="sea.significant_wave_height.not_a_spectrum",
+    ),
+    pytest.param(
+        lambda p: sea.sea_filter(3),
+        ValueError,
+        r"beaufort must be one of Table 8.1's",
+        id="sea.sea_filter.beaufort_3",
+    ),
+    pytest.param(lambda p: sea.sea_filter(4.5), ValueError, r"got 4.5", id="sea.sea_filter.fraction"),
+    pytest.param(
+        lambda p: sea.filter_tf([1.0, 2.0]),
+        ValueError,
+        r"coefficients must be 5 finite numbers",
+        id="sea.filter_tf.short",
+    ),
+    pytest.param(
+        lambda p: sea.filter_tf([1.0, NAN, 1, 1, 1]),
+        ValueError,
+        r"coefficients must be 5 finite numbers",
+        id="sea.filter_tf.nan",
+    ),
+    pytest.param(
+        lambda p: sea.filter_tf([1.0, 1, 1, 1, 1], form="s5"),
+        ValueError,
+        r"form must be one of",
+        id="sea.filter_tf.form",
+    ),
+    pytest.param(
+        lambda p: sea.default_omega(0.0),
+        ValueError,
+        r"h_w .* must be positive",
+        id="sea.default_omega.zero_height",
+    ),
+    pytest.param(
+        lambda p: sea.fit_error([1.0, 1, 1, 1, 1], 1.0, [-1.0, 1.0]),
+        ValueError,
+        r"omega \(rad/s\) must be positive",
+        id="sea.fit_error.negative_frequency",
+    ),
+    pytest.param(
+        lambda p: sea.fit_error([1.0, 1, 1, 1, 1], 1.0, criterion="abs"),
+        ValueError,
+        r"criterion",
+        id="sea.fit_error.criterion",
+    ),
+    pytest.param(
+        lambda p: sea.fit_sea_filter(0.0),
+        ValueError,
+        r"h_w .* must be positive",
+        id="sea.fit_sea_filter.zero_height",
+    ),
+    pytest.param(
+        lambda p: sea.fit_sea_filter(1.0, x0=[1.0, -1.0, 1, 1, 1], multistart=False),
+        ValueError,
+        r"x0 .* is not a stable quartic with positive gain",
+        id="sea.fit_sea_filter.unstable_x0",
+    ),
+    pytest.param(
+        lambda p: sea.fit_sea_filter(1.0, omega=[]),
+        ValueError,
+        r"omega \(rad/s\) is empty",
+        id="sea.fit_sea_filter.empty_omega",
+    ),
+    pytest.param(
+        lambda p: sea.fit_sea_filter(1.0, multistart=False),
+        ValueError,
+        r"multistart=False needs a start x0",
+        id="sea.fit_sea_filter.no_start",
+    ),
+]
+
+
+@pytest.mark.parametrize(("call", "exc", "match"), BAD_INPUT)
+def test_bad_input_names_the_problem(call, exc, match, tmp_path) -> None:  # noqa: ANN001
+    with pytest.raises(exc, match=match):
+        call(tmp_path)

@@ -1,4 +1,4 @@
-"""hoverlib.ride (ISO 2631 criteria, weightings, Eq 9.3) and hoverlib.chapters.ch9."""
+"""hoverlib.ride: ISO 2631 (1974, 1997), the weightings, one-third octaves, Eqs 9.1-9.3, Froude scaling."""
 
 from __future__ import annotations
 
@@ -10,15 +10,9 @@ import control
 import numpy as np
 import pytest
 
-from hoverlib import ride, tables, wiener
-from hoverlib.chapters import ch8, ch9
-from hoverlib.craft import sea
-from hoverlib.thesis import data
-from hoverlib.thesis import parameters as P
+from hoverlib import ride, tables
 
-DATA = Path(__file__).resolve().parents[1] / "data"
-
-# --------------------------------------------------------------------------- ISO 2631:1974
+DATA = Path(__file__).resolve().parents[2] / "data"
 
 
 def test_fdp_levels_and_shape() -> None:
@@ -109,9 +103,6 @@ def test_allowable_exposure_range_flags_and_excluded_bands() -> None:
 def test_allowable_exposure_bad_input(kw, match) -> None:  # noqa: ANN001
     with pytest.raises(ValueError, match=match):
         ride.allowable_exposure_1974(**kw)
-
-
-# --------------------------------------------------------------------------- ISO 2631-1:1997
 
 
 def _printed_factors() -> list[tuple[str, float, str]]:
@@ -241,30 +232,10 @@ def test_dose_bad_input(func, args) -> None:  # noqa: ANN001
         func(*args)
 
 
-# --------------------------------------------------------------------------- Eq 9.3
-
-
 def test_ride_discomfort_index_of_a_flat_spectrum() -> None:
     f = np.linspace(0.05, 5.0, 400)
     di = ride.ride_discomfort_index(f, np.full(f.size, 2.0), np.full(f.size, 0.01), weighting="none", f_t=4.0)
     assert di == pytest.approx(math.sqrt(4.0 * 0.01 * (4.0 - 0.1)), rel=1e-12)
-
-
-def test_ride_discomfort_index_does_not_depend_on_the_grid() -> None:
-    """The corrected Eq 9.3 converges as the grid is refined; the printed form (root inside) does not."""
-    def case(n: int) -> tuple[float, float]:
-        f = np.geomspace(0.02, 10.0, n)
-        s = ch9.sea_psd_hz(f, 2.0)
-        g = ch9.full_scale_transmissibility(ch9.open_loop(), f)
-        di = ride.ride_discomfort_index(f, g, s)
-        integrand = ride.wk(f) ** 2 * g**2 * s
-        sel = f >= 0.1
-        printed = float(np.sum(np.sqrt(integrand[sel][:-1] * np.diff(f[sel]))))  # sum of [.. df]^(1/2)
-        return di, printed
-
-    (d1, p1), (d2, p2) = case(2000), case(8000)
-    assert d2 == pytest.approx(d1, rel=1e-3)
-    assert p2 / p1 == pytest.approx(2.0, rel=0.02)  # grows as sqrt(n): no limit
 
 
 def _bad(**kw):  # noqa: ANN202
@@ -307,9 +278,6 @@ def test_weighted_rms_named_and_callable_agree() -> None:
         ride.weighted_rms(f, s, "none", f_low=0.01)
 
 
-# --------------------------------------------------------------------------- Eqs 9.1-9.2 and scaling
-
-
 def test_scale_frequency_and_chain() -> None:
     g = control.tf([676.0], [1.0, 10.92, 676.0])
     k = 0.25
@@ -349,9 +317,6 @@ def test_froude_scaling() -> None:
         ride.scale_frequency(control.tf([1.0], [1.0, 1.0]), 0.0)
 
 
-# --------------------------------------------------------------------------- data files
-
-
 def _copy_with(tmp_path: Path, name: str, old: str, new: str) -> Path:
     text = (DATA / name).read_text(encoding="utf-8")
     assert old in text
@@ -380,185 +345,332 @@ def test_iso_files_bad_cells(tmp_path: Path, name, loader, old, new, match) -> N
         loader(p)
 
 
-# --------------------------------------------------------------------------- Chapter 9 rebuild
+# --------------------------------------------------------------------------- bad input
+NAN = math.nan
+_DISCRETE = control.tf([1.0], [1.0, 0.5], 0.1)  # discrete-time, dt = 0.1 s
+_G2 = control.tf([676.0], [1.0, 10.92, 676.0])  # a second-order model
+_F_GRID = np.geomspace(0.1, 10.0, 50)  # a frequency grid (Hz)
+_T_REC = np.linspace(0.0, 2.0, 2001)  # a record of 2 s at 1 kHz
 
 
-def test_sea_spectrum_convention_gives_the_significant_height() -> None:
-    # A = 4.894 = 2 pi 0.0081 g^2: the printed Eq 8.15 is per hertz, and 4 sqrt(m0) = h_w
-    for h in (1.1, 6.7, 15.5):
-        assert ch9.significant_height(h) == pytest.approx(h, rel=2e-3)
+def _csv(tmp: Path, name: str, edit) -> Path:  # noqa: ANN001
+    """A copy of data/<name> with its lines edited."""
+    lines = (DATA / name).read_text().splitlines()
+    out = tmp / name
+    edited = edit(lines)
+    out.write_text("\n".join(edited) + "\n" if edited else "")
+    return out
 
 
-def test_scaling_and_full_scale_heave_frequency() -> None:
-    sc = ch9.scaling()
-    assert 2.5 < sc.g_ratio < 3.5  # about 3 g from the hover balance
-    assert replication_value("ch9.scaling.f_heave_full") == pytest.approx(26 / (2 * math.pi) * sc.frequency)
+def _cell(lines: list[str], row: int, col: int, value: str) -> list[str]:
+    cells = lines[row].split(",")
+    cells[col] = value
+    return lines[:row] + [",".join(cells)] + lines[row + 1 :]
 
 
-def replication_value(row_id: str) -> float:
-    from hoverlib.book import replication
+#: Each bad input raises the error class and a message naming the problem (a key phrase of it).
+BAD_INPUT = [
+    pytest.param(
+        lambda p: ride.load_iso2631_1974_levels(_csv(p, "iso2631_1974_fdp_levels.csv", lambda L: L[:1])),
+        ValueError,
+        r"expected 9 data rows",
+        id="ride.load_iso2631_1974_levels.header_only",
+    ),
+    pytest.param(lambda p: ride.load_iso2631_1974_levels(
+            _csv(p, "iso2631_1974_fdp_levels.csv", lambda L: _cell(L, 1, 2, "nan"))
+        ), ValueError, r"line 2 .*column a_flat_m_s2: 'nan' is not a number", id='ride.load_iso2631_1974_levels.nan'),
+    pytest.param(
+        lambda p: ride.load_iso2631_1997_parameters(_csv(p, "iso2631_1997_weighting_parameters.csv", lambda L: L[:1])),
+        ValueError,
+        r"expected 3 data rows",
+        id="ride.load_iso2631_1997_parameters.header_only",
+    ),
+    pytest.param(
+        lambda p: ride.load_iso2631_1997_factors(_csv(p, "iso2631_1997_weighting_factors.csv", lambda L: L[:1])),
+        ValueError,
+        r"expected 61 data rows",
+        id="ride.load_iso2631_1997_factors.header_only",
+    ),
+    pytest.param(lambda p: ride.load_iso2631_1997_factors(
+            _csv(p, "iso2631_1997_weighting_factors.csv", lambda L: _cell(L, 1, 3, "-5"))
+        ), ValueError, r"column factor_x1000: -5 must be greater than 0", id='ride.load_iso2631_1997_factors.negative'),
+    pytest.param(
+        lambda p: ride.load_iso2631_1997_comfort(_csv(p, "iso2631_1997_comfort.csv", lambda L: _cell(L, 1, 1, "abc"))),
+        ValueError,
+        r"column lower_m_s2: 'abc' is not a number",
+        id="ride.load_iso2631_1997_comfort.text",
+    ),
+    pytest.param(
+        lambda p: ride.iso2631_1974_fdp([1.0, NAN], 8),
+        ValueError,
+        r"f_hz contains NaN or inf",
+        id="ride.iso2631_1974_fdp.nan",
+    ),
+    pytest.param(
+        lambda p: ride.iso2631_1974_fdp([0.5], 8),
+        ValueError,
+        r"f_hz = 0.5 Hz is outside the ISO 2631:1974 curves \(1-80 Hz\)",
+        id="ride.iso2631_1974_fdp.below_1_hz",
+    ),
+    pytest.param(
+        lambda p: ride.iso2631_1974_fdp([4.0], 0.0),
+        ValueError,
+        r"exposure_h must be positive",
+        id="ride.iso2631_1974_fdp.zero_exposure",
+    ),
+    pytest.param(
+        lambda p: ride.iso2631_1974_fdp([4.0], 48),
+        ValueError,
+        r"exposure_h = 48 h is outside the ISO 2631:1974 exposure times",
+        id="ride.iso2631_1974_fdp.long_exposure",
+    ),
+    pytest.param(
+        lambda p: ride.iso2631_1974_exposure_limit([], 8),
+        ValueError,
+        r"f_hz is empty",
+        id="ride.iso2631_1974_exposure_limit.empty",
+    ),
+    pytest.param(
+        lambda p: ride.iso2631_1974_reduced_comfort([4.0], NAN),
+        ValueError,
+        r"exposure_h contains NaN",
+        id="ride.iso2631_1974_reduced_comfort.nan_exposure",
+    ),
+    pytest.param(
+        lambda p: ride.allowable_exposure_1974([1.0, 2.0], [0.1]),
+        ValueError,
+        r"f_hz has 2 bands but a_rms_m_s2 has 1",
+        id="ride.allowable_exposure_1974.shapes",
+    ),
+    pytest.param(
+        lambda p: ride.allowable_exposure_1974([1.0, 2.0], [0.1, -0.1]),
+        ValueError,
+        r"a_rms_m_s2 must not be negative",
+        id="ride.allowable_exposure_1974.negative",
+    ),
+    pytest.param(
+        lambda p: ride.allowable_exposure_1974([0.5, 4.0], [0.1, 0.1]),
+        ValueError,
+        r"band\(s\) at \[0.5\] Hz lie outside the 1974 curves",
+        id="ride.allowable_exposure_1974.below_range",
+    ),
+    pytest.param(
+        lambda p: ride.allowable_exposure_1974([4.0], [0.1], boundary="x"),
+        ValueError,
+        r"boundary must be one of",
+        id="ride.allowable_exposure_1974.boundary",
+    ),
+    pytest.param(lambda p: ride.weighting("Wz"), ValueError, r"unknown weighting 'Wz'", id="ride.weighting.unknown"),
+    pytest.param(
+        lambda p: ride.Weighting("x", -1, 0.7, 100, 0.7, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91),
+        ValueError,
+        r"f1 must be a positive, finite frequency",
+        id="ride.Weighting.negative_frequency",
+    ),
+    pytest.param(
+        lambda p: ride.Weighting("x", 0.4, 0.7, 100, 0.7, 12.5, 12.5, 0.63, 2.37, 0.91, math.inf, 0.91),
+        ValueError,
+        r"f5 and f6 must both be finite or both inf",
+        id="ride.Weighting.half_step",
+    ),
+    pytest.param(
+        lambda p: ride.wk([0.0]),
+        ValueError,
+        r"f_hz must be positive, got a minimum of 0",
+        id="ride.wk.zero_frequency",
+    ),
+    pytest.param(lambda p: ride.wf([NAN]), ValueError, r"f_hz contains NaN", id="ride.wf.nan"),
+    pytest.param(
+        lambda p: ride.weighted_rms(_F_GRID, np.ones(49)),
+        ValueError,
+        r"psd has shape \(49,\) but f_hz has \(50,\)",
+        id="ride.weighted_rms.shapes",
+    ),
+    pytest.param(
+        lambda p: ride.weighted_rms(_F_GRID[::-1], np.ones(50)),
+        ValueError,
+        r"f_hz must be strictly increasing",
+        id="ride.weighted_rms.decreasing_grid",
+    ),
+    pytest.param(
+        lambda p: ride.weighted_rms(_F_GRID, np.ones(50), f_low=20.0),
+        ValueError,
+        r"integration limits \[20, 10\] Hz must lie inside the grid",
+        id="ride.weighted_rms.limits",
+    ),
+    pytest.param(
+        lambda p: ride.weighted_rms(_F_GRID, np.ones(50), "sideways"),
+        ValueError,
+        r"unknown weighting 'sideways'",
+        id="ride.weighted_rms.weighting",
+    ),
+    pytest.param(
+        lambda p: ride.vdv([0.0, 1.0, 2.0], [0.0, 1.0]),
+        ValueError,
+        r"t_s and a must be 1-D of one length",
+        id="ride.vdv.shapes",
+    ),
+    pytest.param(lambda p: ride.vdv([], []), ValueError, r"t_s is empty", id="ride.vdv.empty"),
+    pytest.param(
+        lambda p: ride.msdv([0.0, NAN, 2.0], [0.0, 1.0, 0.0]),
+        ValueError,
+        r"t_s contains NaN",
+        id="ride.msdv.nan_time",
+    ),
+    pytest.param(
+        lambda p: ride.vdv_gaussian(-1.0, 10.0),
+        ValueError,
+        r"a_w_rms must be finite and non-negative",
+        id="ride.vdv_gaussian.negative",
+    ),
+    pytest.param(
+        lambda p: ride.msdv_stationary(1.0, 0.0),
+        ValueError,
+        r"duration_s must be finite",
+        id="ride.msdv_stationary.zero_duration",
+    ),
+    pytest.param(
+        lambda p: ride.motion_sickness_incidence(NAN),
+        ValueError,
+        r"msdv must be finite",
+        id="ride.motion_sickness_incidence.nan",
+    ),
+    pytest.param(
+        lambda p: ride.comfort_reactions(-0.1),
+        ValueError,
+        r"a_w_rms must be finite",
+        id="ride.comfort_reactions.negative",
+    ),
+    pytest.param(
+        lambda p: ride.third_octave_bands(10.0, 1.0),
+        ValueError,
+        r"f_min_hz = 10 is above",
+        id="ride.third_octave_bands.reversed",
+    ),
+    pytest.param(
+        lambda p: ride.third_octave_bands(0.0, 1.0),
+        ValueError,
+        r"band limits must be positive",
+        id="ride.third_octave_bands.zero",
+    ),
+    pytest.param(
+        lambda p: ride.third_octave_spectrum(_T_REC, np.sin(_T_REC), f_min_hz=1, f_max_hz=10, resolution=0),
+        ValueError,
+        r"resolution \(frequency bins per band\) must be a positive integer",
+        id="ride.third_octave_spectrum.resolution",
+    ),
+    pytest.param(
+        lambda p: ride.third_octave_spectrum(_T_REC, np.sin(_T_REC), f_min_hz=1, f_max_hz=1000),
+        ValueError,
+        r"beyond the Nyquist frequency",
+        id="ride.third_octave_spectrum.nyquist",
+    ),
+    pytest.param(
+        lambda p: ride.third_octave_spectrum(np.r_[_T_REC[:10], _T_REC[11:]], np.zeros(2000), f_min_hz=1, f_max_hz=10),
+        ValueError,
+        r"t_s must be uniformly spaced and increasing",
+        id="ride.third_octave_spectrum.uneven",
+    ),
+    pytest.param(
+        lambda p: ride.third_octave_spectrum(_T_REC, np.full(2001, NAN), f_min_hz=1, f_max_hz=10),
+        ValueError,
+        r"a contains NaN",
+        id="ride.third_octave_spectrum.nan",
+    ),
+    pytest.param(
+        lambda p: ride.scale_frequency(_G2, 0.0),
+        ValueError,
+        r"factor must be finite and positive",
+        id="ride.scale_frequency.zero",
+    ),
+    pytest.param(
+        lambda p: ride.scale_frequency("G", 2.0),
+        ValueError,
+        r"sys must be a control",
+        id="ride.scale_frequency.not_a_system",
+    ),
+    pytest.param(
+        lambda p: ride.scale_frequency(_DISCRETE, 2.0),
+        ValueError,
+        r"must be continuous-time",
+        id="ride.scale_frequency.discrete",
+    ),
+    pytest.param(
+        lambda p: ride.FroudeScaling(0.0, 9.81),
+        ValueError,
+        r"scale must be finite and positive",
+        id="ride.FroudeScaling.zero_scale",
+    ),
+    pytest.param(
+        lambda p: ride.FroudeScaling.from_lift_balance(0.19, 2.0, NAN, 69.4, 9.81),
+        ValueError,
+        r"area_m2 must be finite and positive",
+        id="ride.FroudeScaling.from_lift_balance_nan_area",
+    ),
+    pytest.param(
+        lambda p: ride.ride_discomfort_index(_F_GRID, np.ones(49), np.ones(50)),
+        ValueError,
+        r"transmissibility has shape \(49,\) but f_hz has \(50,\)",
+        id="ride.ride_discomfort_index.shapes",
+    ),
+    pytest.param(
+        lambda p: ride.ride_discomfort_index(_F_GRID, np.ones(50), -np.ones(50)),
+        ValueError,
+        r"sea_psd must not be negative",
+        id="ride.ride_discomfort_index.negative_sea",
+    ),
+    pytest.param(
+        lambda p: ride.ride_discomfort_index(_F_GRID, np.ones(50), np.ones(50), f_low=5, f_t=2),
+        ValueError,
+        r"limits f_low = 5 Hz, f_t = 2 Hz must satisfy",
+        id="ride.ride_discomfort_index.limits",
+    ),
+    pytest.param(
+        lambda p: ride.ride_discomfort_index(_F_GRID, np.full(50, NAN), np.ones(50)),
+        ValueError,
+        r"transmissibility contains NaN",
+        id="ride.ride_discomfort_index.nan",
+    ),
+    pytest.param(
+        lambda p: ride.TransferChain([]),
+        ValueError,
+        r"needs at least one block",
+        id="ride.TransferChain.empty",
+    ),
+    pytest.param(
+        lambda p: ride.TransferChain([("a", 3.0)]),
+        ValueError,
+        r"block 'a' must be a control.TransferFunction or a callable",
+        id="ride.TransferChain.not_a_block",
+    ),
+    pytest.param(
+        lambda p: ride.TransferChain([("a", _DISCRETE)]),
+        ValueError,
+        r"block 'a' must be continuous-time",
+        id="ride.TransferChain.discrete",
+    ),
+    pytest.param(
+        lambda p: ride.TransferChain([("a", lambda f: -f)]).magnitude([1.0]),
+        ValueError,
+        r"block 'a' must return one non-negative modulus per frequency",
+        id="ride.TransferChain.negative_modulus",
+    ),
+    pytest.param(
+        lambda p: ride.TransferChain([("a", lambda f: f)]).total(),
+        ValueError,
+        r"are modulus functions: the chain has no rational G\(s\)",
+        id="ride.TransferChain.total_of_modulus",
+    ),
+    pytest.param(
+        lambda p: ride.TransferChain([("a", control.tf([1.0], [1.0, 1.0]))]).response_psd(_F_GRID, np.ones(49)),
+        ValueError,
+        r"input_psd has shape \(49,\) but f_hz has \(50,\)",
+        id="ride.TransferChain.response_shapes",
+    ),
+]
 
-    return replication.rebuild(row_id)
 
-
-def test_di_reduced_by_the_controller_and_override_reaches_it() -> None:
-    t = ch9.di_table()
-    assert list(t.columns) == ["h_w (m)", *ch9.DESIGNS]
-    assert t.notna().all().all()
-    assert (t["thesis controller (Eq 7.12)"] < t["no control (Eq 7.11)"]).all()
-    base = replication_value("ch9.eq9_3.D_i.b4.off")
-    with P.override(cushion_averaging=False):
-        assert replication_value("ch9.eq9_3.D_i.b4.off") > 3 * base
-    assert replication_value("ch9.eq9_3.D_i.b4.off") == base
-
-
-# --------------------------------------------------------------------------- the Chapter 8 designs on the craft
-
-
-def test_every_design_is_a_stable_proper_controller() -> None:
-    st = ch9.design_stability()
-    assert len(st) == 2 * 8 + 2
-    assert st["stable"].all() and (st["controller order"] == 6).all()
-    assert (st["max Re(pole) (1/s)"] < 0).all()
-    for method in ("Wiener", "LQG"):
-        for b in (4, 11):
-            d = ch9.ride_design(method, b)
-            # the characteristic roots are poles of the whole interconnection of Fig 8.1 too
-            full = wiener.loop(d.plant, sea.sea_filter(b), ch8.noise_level(), d.C).poles
-            for p in d.poles:
-                assert np.min(np.abs(full - p)) < 1e-6 * max(1.0, abs(p))
-
-
-def test_wiener_column_by_an_independent_route() -> None:
-    """D_i of the Wiener optimum from H of Appendix G and from the loop's sea channel, not from control.feedback."""
-    b = 6
-    plant = ch9.design_plant_full()
-    np.testing.assert_allclose(  # the Eq 7.11 of the no-control column, Froude-scaled, at the defaults
-        plant(2j), ride.scale_frequency(ch9.open_loop(), ch9.scaling().frequency)(2j), rtol=1e-12)
-    D, m, lam = sea.sea_filter(b), ch8.noise_level(), float(P.get("lam_design"))
-    des = wiener.design(plant, D, m, lam)
-    f = ch9.sea_frequency_grid()
-    s = 2j * np.pi * f
-    heave_h = (1 - np.asarray(des.H(s))) * np.asarray(plant(s))  # Eq 8.4 per unit D v
-    loop = wiener.loop(plant, D, m, des.C)
-    heave_loop = np.asarray(loop.g_v(s)).reshape(-1) / np.asarray(D(s))
-    np.testing.assert_allclose(heave_loop, heave_h, rtol=1e-6)
-    g = (2 * np.pi * f) ** 2 * np.abs(heave_h) * ch9.cushion_average(f)
-    hw = float(data.load_table_8_1().set_index("beaufort").loc[b, "wave_height_m"])
-    di = ride.ride_discomfort_index(f, g, ch9.sea_psd_hz(f, hw), f_low=0.1)
-    assert replication_value(f"ch9.eq9_3.D_i.b{b}.wiener") == pytest.approx(di, rel=1e-6)
-
-
-def test_lqg_is_the_wiener_optimum() -> None:
-    """For lam > 0 both routes give one optimum (§8.0): equal D_i in every sea, and equal controllers."""
-    t = ch9.di_table()
-    np.testing.assert_allclose(t["LQG"], t["Wiener optimum"], rtol=1e-6)
-    w = np.logspace(-2, 2, 50)
-    for b in (4, 9):
-        a, c = (np.asarray(control.evalfr(ch9.ride_design(k, b).C, 1j * w)).reshape(-1) for k in ("Wiener", "LQG"))
-        np.testing.assert_allclose(c, a, rtol=1e-5)
-
-
-def test_the_full_scale_optimum_beats_the_thesis_controller_on_di() -> None:
-    t = ch9.di_table()
-    assert (t["Wiener optimum"] < 0.5 * t["thesis controller (Eq 7.12)"]).all()
-    d = ch9.di_design_sea_table()
-    b0 = int(P.get("beaufort"))
-    own, fixed = d["Wiener optimum (own sea)"], d[f"Wiener, Beaufort-{b0} design"]
-    assert fixed.loc[b0] == pytest.approx(own.loc[b0], rel=1e-12)
-    assert (own <= fixed * (1 + 1e-9)).all()  # each sea's own optimum is at least as good on ride too, here
-    assert (fixed < d["thesis controller (Eq 7.12)"]).all()
-    # Chapter 8's design as posed (model-scale plant on the sea's time axis) hardly changes the ride
-    posed = d[f"Wiener, Beaufort-{b0}, Chapter 8 as posed"]
-    assert (posed > d["thesis controller (Eq 7.12)"]).all() and (posed < d["no control (Eq 7.11)"]).all()
-
-
-def test_lam_design_reaches_the_wiener_rows() -> None:
-    base = replication_value("ch9.eq9_3.D_i.b4.wiener")
-    with P.override(lam_design=1.0):
-        assert replication_value("ch9.eq9_3.D_i.b4.wiener") > 1.5 * base
-    assert replication_value("ch9.eq9_3.D_i.b4.wiener") == base
-
-
-def test_noise_index_convention_and_size() -> None:
-    d = ch9.ride_design("Wiener", 4)
-    f = np.geomspace(1e-4, 1e4, 40001)
-    # a one-sided density of 2 per Hz for Eq G3's unit white noise: the mean square of the heave is ||H m||^2
-    heave_ms = float(np.trapezoid(2 * np.abs(d.noise(2j * np.pi * f)) ** 2, f))
-    assert heave_ms == pytest.approx(wiener.h2_norm2(d.noise), rel=1e-3)
-    # the same index from the loop's noise channel and ride.weighted_rms
-    fg = ch9.sea_frequency_grid()
-    loop = wiener.loop(d.plant, sea.sea_filter(4), ch8.noise_level(), d.C)
-    psd = 2 * (2 * np.pi * fg) ** 4 * np.abs(np.asarray(loop.g_n(2j * np.pi * fg)).reshape(-1)) ** 2
-    assert ch9.noise_index(d) == pytest.approx(ride.weighted_rms(fg, psd, "vertical", f_low=0.1), rel=1e-9)
-    # at Chapter 8's |M|^2 = 0.001 it dwarfs the sea-driven index, and grows with f_t (white acceleration)
-    t = ch9.noise_table()
-    assert (t["noise part"] > 100 * t["D_i, sea (Eq 9.3)"]).all()
-    base = ch9.noise_index(d)
-    with P.override(f_t_hz=20.0):
-        assert ch9.noise_index(ch9.ride_design("Wiener", 4)) > 1.2 * base
-
-
-def test_no_lambda_makes_the_optimum_beat_the_thesis_controller_with_its_noise() -> None:
-    sw = ch9.lambda_sweep()
-    assert np.all(np.diff(sw.sea) > 0) and np.all(np.diff(sw.noise) < 0)
-    assert sw.sea[0] < sw.thesis < sw.no_control
-    assert np.all(sw.combined > sw.thesis)
-    better = sw.sea < sw.thesis  # where the optimum wins on D_i, its noise part is over 70 times the gain
-    assert better[0] and np.all(sw.noise[better] > 70 * (sw.thesis - sw.sea[better]))
-    assert sw.sea[-1] == pytest.approx(sw.no_control, rel=1e-2)  # control fades out at large lam
-
-
-def test_the_optimum_keeps_the_craft_level() -> None:
-    """The optimum of Eq 8.2 (heave g) stops following the sea: the sea passes under the cushion."""
-    r = ch9.relative_motion_table()
-    assert (r["Wiener optimum"] > 0.9 * r["rms h_w"]).all()
-    assert (r["no control (Eq 7.11)"] < 0.1 * r["rms h_w"]).all()
-    assert (r["u / h_w, Wiener"] > 0.9).all()
-
-
-@pytest.mark.parametrize(
-    ("call", "match"),
-    [
-        (lambda: ch9.ride_design("PID", 4), "method must be one of"),
-        (lambda: ch9.ride_design("Wiener", 4, "model scale"), "reading must be one of"),
-        (lambda: ch9.ride_design("LQG", 3), "Table 8.1's Beaufort numbers"),
-        (lambda: ch9.design_cases(12), "Table 8.1's Beaufort numbers"),
-        (lambda: ch9.noise_index(ch9.ride_design("Wiener", 4, "Chapter 8 as posed")), "no noise channel"),
-        (lambda: ch9.transmissibility(ch9.open_loop(), [0.0, 1.0]), "finite and positive"),
-        (lambda: ch9.transmissibility(ch9.open_loop(), [np.nan]), "finite and positive"),
-        (lambda: ch9.transmissibility(np.array([1.0]), [1.0]), "SISO"),
-        (lambda: ch9.transmissibility(control.tf([1.0], [1.0, 1.0], 0.1), [1.0]), "continuous-time"),
-    ],
-)
-def test_design_bad_input(call, match) -> None:  # noqa: ANN001
-    with pytest.raises(ValueError, match=match):
-        call()
-
-
-def test_chain_example_equals_eq_9_3() -> None:
-    ex = ch9.chain_example()
-    np.testing.assert_allclose(ex["rms of φ_q (m/s²)"], ex["D_i, Eq 9.3 (m/s²)"], rtol=1e-9)
-
-
-def test_fan_asymmetry_supports_the_thesis() -> None:
-    """§9.2.1: more capability to decrease than to increase P_c about 10-12 deg, at most heights."""
-    assert ch9.fan_authority("height")["dP_down / dP_up"] > 1
-    assert ch9.fan_authority("gap")["dP_down / dP_up"] > 1
-    assert (ch9.fan_authority_by_height()["dP_down / dP_up"] > 1).all()
-    move = ch9.operating_point_move("height")
-    assert move.loc[12.0, "fan speed for the same P_c (rpm)"] == pytest.approx(5200.0)
-
-
-def test_fan_bad_input() -> None:
-    c = ch9.fan_curves()
-    with pytest.raises(ValueError, match="outside Table 5.1"):
-        c.pc(25.0)
-    with pytest.raises(ValueError, match="which must be"):
-        c.pc(10.0, "speed")
-    with pytest.raises(ValueError, match="unknown case"):
-        ch9.model("autopilot")
-
-
-def test_reynolds_number() -> None:
-    assert ch9.reynolds_number() == pytest.approx(30.5 * 0.065 / 1.46e-5)
+@pytest.mark.parametrize(("call", "exc", "match"), BAD_INPUT)
+def test_bad_input_names_the_problem(call, exc, match, tmp_path) -> None:  # noqa: ANN001
+    with pytest.raises(exc, match=match):
+        call(tmp_path)
