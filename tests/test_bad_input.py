@@ -34,7 +34,7 @@ import pytest
 import sympy as sp
 from matplotlib.figure import Figure
 
-from hoverlib import ledger, ride, tables, wiener
+from hoverlib import ledger, tables
 from hoverlib.book import conclusions as ch10
 from hoverlib.book import landing, replication, scope, whatif
 from hoverlib.chapters import appA, appB, appC, appE, appF, ch2, ch4, ch5, ch6, ch7, ch8, ch9

@@ -8,6 +8,7 @@ import control
 import numpy as np
 import pytest
 
+from hoverlib import lti, wiener
 from hoverlib.craft import sea
 from hoverlib.thesis import data
 
@@ -161,6 +162,113 @@ def test_bad_input(call, match: str) -> None:
         call()
 
 
+# --------------------------------------------------------------------------- conventions and white noise
+
+
+@pytest.mark.parametrize("convention", list(sea.CONVENTIONS))
+def test_the_convention_changes_the_density_not_the_sea(convention: str) -> None:
+    h = 2.5
+    w = np.linspace(0.2, 4.0, 50)
+    S = sea.pierson_moskowitz(w, h, convention=convention)
+    c = sea.CONVENTIONS
+    np.testing.assert_allclose(S, sea.pierson_moskowitz(w, h) * c["one-sided Hz"] / c[convention], rtol=1e-15)
+    hs = sea.significant_wave_height(lambda x: sea.pierson_moskowitz(x, h, convention=convention), convention)
+    assert hs == pytest.approx(1.001 * h, rel=5e-4)  # Eq 8.15's B makes h_w the height to 0.1 %
+
+
+def test_the_textbook_constant_per_rad_s() -> None:
+    """One-sided per rad/s, A = alpha g^2 = 0.779 (not the printed 4.894): the same spectrum / 2 pi."""
+    w = 1.3
+    S = float(sea.pierson_moskowitz(w, 1.1, convention="one-sided rad/s"))
+    B = sea.B_PM / 1.1**2
+    assert S * w**5 * math.exp(B / w**4) == pytest.approx(sea.PHILLIPS_ALPHA * 9.80665**2, rel=2e-4)
+
+
+def test_default_is_the_thesis_reading_bit_for_bit() -> None:
+    w = np.linspace(0.3, 3.0, 20)
+    thesis = sea.pierson_moskowitz(w, 1.1, convention="one-sided Hz")
+    np.testing.assert_array_equal(sea.pierson_moskowitz(w, 1.1), thesis)
+    assert sea.pierson_moskowitz(w, 1.1)[5] == sea.A_PM / w[5] ** 5 * math.exp(-sea.B_PM / 1.1**2 / w[5] ** 4)
+
+
+def _sampling_sd_of_hs(D: control.TransferFunction, convention: str, duration: float, hs: float) -> float:
+    """s.d. of ``4 sqrt(mean x^2)`` over a record of ``duration`` s of the filter's Gaussian output.
+
+    The sample mean square of a Gaussian stationary record has variance ``(2/T) integral R(tau)^2 dtau
+    = (2/T) q^2 ||D^2||_2^2`` (Parseval, the output's two-sided spectrum ``q |D|^2``, ``q`` the noise
+    intensity); ``H_s = 4 sqrt(m0)`` moves by ``H_s / 2`` times the relative error of ``m0``.
+    """
+    q = wiener.noise_intensity(convention)
+    sd_m0 = math.sqrt(2.0 * q * q * wiener.h2_norm2(D * D) / duration)
+    m0 = (hs / 4.0) ** 2
+    return hs / 2.0 * sd_m0 / m0
+
+
+@pytest.mark.parametrize("convention", ["one-sided Hz", "two-sided G3"])
+def test_a_fitted_filter_driven_by_white_noise_of_its_convention_recovers_h_s(convention: str) -> None:
+    """The sea filter and the white noise agree on H_s by construction.
+
+    A filter fitted for H_s = 2.5 m, driven by ``white_noise`` in the fit's convention for
+    10 000 s at dt = 0.05 s (the first 200 s, about 50 time constants of the slowest
+    pole, left out), makes waves whose ``4 rms`` is the filter's H_s within 3 sampling
+    s.d. (the s.d. from the spectrum, :func:`_sampling_sd_of_hs`: 0.034 m here, 1.3 %).
+    The zero-order hold of the noise changes the variance by the noise's
+    ``sinc^2(w dt / 2)`` at the sea's frequencies, below 0.1 % (``w < 2`` rad/s): well
+    inside that. Driven by the default (unit G3) noise instead, the same filter in the
+    thesis's convention would make waves sqrt(2) high, which the test shows is far outside.
+    """
+    fit = sea.fit_sea_filter(2.5, convention=convention)
+    hs = fit.significant_wave_height()
+    assert hs == pytest.approx(2.5, rel=3e-3)
+    dt, n, skip = 0.05, 200_000, 4_000
+    x = fit.waves(np.random.default_rng(11), n, dt)[skip:]
+    sd = _sampling_sd_of_hs(fit.sys, convention, (n - skip) * dt, hs)
+    assert 0.01 < sd / hs < 0.02  # the record is long enough to test H_s to 1.3 %
+    hs_sim = 4.0 * math.sqrt(float(np.mean(x**2)))
+    assert abs(hs_sim - hs) < 3 * sd
+    # by hand, the same thing: the general noise with the fit's convention through the one simulator
+    v = wiener.white_noise(np.random.default_rng(11), n, dt, convention=fit.convention)
+    np.testing.assert_array_equal(lti.simulate(fit.sys, np.arange(n) * dt, v)[skip:], x)
+    if convention == "one-sided Hz":  # the default noise is unit G3 density: sqrt(2) too high for this filter
+        g3 = lti.simulate(fit.sys, np.arange(n) * dt, wiener.white_noise(np.random.default_rng(11), n, dt))[skip:]
+        assert abs(4.0 * math.sqrt(float(np.mean(g3**2))) - math.sqrt(2) * hs) < 3 * math.sqrt(2) * sd
+        assert abs(4.0 * math.sqrt(float(np.mean(g3**2))) - hs) > 10 * sd
+
+
+def test_table_8_1_filters_make_their_waves_in_the_thesis_convention() -> None:
+    D = sea.sea_filter(4)
+    x = sea.waves(D, np.random.default_rng(5), 100_000, 0.05)[2_000:]
+    hs = sea.significant_wave_height(D)
+    assert abs(4 * math.sqrt(float(np.mean(x**2))) - hs) < 3 * _sampling_sd_of_hs(D, "one-sided Hz", 4900.0, hs)
+
+
+def _jonswap(w: np.ndarray, hs: float = 2.5, tp: float = 8.0, gamma: float = 3.3) -> np.ndarray:
+    """A JONSWAP spectrum (one-sided, per rad/s), significant height close to ``hs``."""
+    wp = 2 * np.pi / tp
+    sig = np.where(w <= wp, 0.07, 0.09)
+    pm = 5 / 16 * hs**2 * wp**4 / w**5 * np.exp(-1.25 * (wp / w) ** 4)
+    return pm * gamma ** np.exp(-0.5 * ((w - wp) / (sig * wp)) ** 2) * (1 - 0.287 * np.log(gamma))
+
+
+def test_fit_sea_filter_accepts_any_spectrum_as_a_callable_or_arrays() -> None:
+    fc = sea.fit_sea_filter(spectrum=_jonswap, convention="one-sided rad/s")
+    assert fc.source == "spectrum" and fc.convention == "one-sided rad/s"
+    assert fc.h_w == pytest.approx(sea.significant_wave_height(_jonswap, "one-sided rad/s"))
+    assert fc.significant_wave_height() == pytest.approx(fc.h_w, rel=0.02)  # a fourth-order fit of a peaked sea
+    w = np.linspace(0.05, 3.0, 300)
+    fa = sea.fit_sea_filter(spectrum=(w, _jonswap(w)), convention="one-sided rad/s")
+    np.testing.assert_array_equal(fa.omega, w)
+    np.testing.assert_allclose(fa.spectrum, _jonswap(w))
+    assert fa.significant_wave_height() == pytest.approx(fc.significant_wave_height(), rel=0.01)
+    # Eq 8.15 given as a spectrum is the same fit as Eq 8.15 given by its height
+    grid = sea.default_omega(1.1)
+    by_height = sea.fit_sea_filter(1.1)
+    by_spectrum = sea.fit_sea_filter(spectrum=lambda x: sea.pierson_moskowitz(x, 1.1), omega=grid)
+    # (the starts differ, placed about the grid's peak or the analytic one; the fit is ill-conditioned)
+    np.testing.assert_allclose(by_spectrum.coefficients, by_height.coefficients, rtol=1e-6)
+    assert by_spectrum.error == pytest.approx(by_height.error, rel=1e-9)
+
+
 # --------------------------------------------------------------------------- bad input
 NAN = math.nan
 _UNSTABLE = control.tf([1.0], [1.0, -1.0])  # a pole at s = +1
@@ -169,6 +277,24 @@ _IMPROPER = control.tf([1.0, 0.0, 0.0], [1.0, 1.0])  # numerator degree 2 over d
 
 #: Each bad input raises the error class and a message naming the problem (a key phrase of it).
 BAD_INPUT = [
+    pytest.param(lambda p: sea.pierson_moskowitz([1.0], 1.0, convention="per Hz"), ValueError,
+                 r"convention must be one of", id="sea.pierson_moskowitz.convention"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(), ValueError, r"give the significant wave height h_w .* or a spectrum",
+                 id="sea.fit_sea_filter.neither"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(1.0, spectrum=_jonswap), ValueError, r"one of the two",
+                 id="sea.fit_sea_filter.both"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(spectrum=(np.linspace(0.1, 3, 50), -np.ones(50))), ValueError,
+                 r"finite and non-negative", id="sea.fit_sea_filter.negative_spectrum"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(spectrum=(np.linspace(0.1, 3, 50), np.ones(49))), ValueError,
+                 r"49 values for 50 frequencies", id="sea.fit_sea_filter.spectrum_shape"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(spectrum=(np.linspace(0.1, 3, 50), np.ones(50)), omega=[1.0]),
+                 ValueError, r"omega is given by the spectrum", id="sea.fit_sea_filter.two_grids"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(spectrum=3.0), ValueError, r"callable of omega .* or a pair of arrays",
+                 id="sea.fit_sea_filter.not_a_spectrum"),  # fmt: skip
+    pytest.param(lambda p: sea.fit_sea_filter(1.0, convention="Hz"), ValueError, r"convention must be one of",
+                 id="sea.fit_sea_filter.convention"),  # fmt: skip
+    pytest.param(lambda p: sea.waves(_UNSTABLE, np.random.default_rng(1), 10, 0.1), ValueError,
+                 r"pole in the closed right half-plane", id="sea.waves.unstable"),  # fmt: skip
     pytest.param(
         lambda p: sea.pierson_moskowitz([1.0, NAN], 1.0),
         ValueError,

@@ -473,3 +473,69 @@ def test_sampled_input_is_the_simulator():
     for row, k in zip(f, [0, 1, 3], strict=True):
         ref = lti.simulate_zpk([0.0] * k, [-10.0, -2 + 3j, -2 - 3j], 1.0, t, u)
         assert lti.relative_error(row, ref) < 1e-12
+
+
+# --------------------------------------------------------------------------- start state, hold, grids
+
+
+@pytest.mark.parametrize("as_ss", [False, True], ids=["tf", "ss"])
+def test_x0_is_the_start_state_as_forced_response_reads_it(as_ss):
+    G = control.tf([2.0, 9.0], [1.0, 1.2, 9.0, 3.0])
+    sys = control.ss(G) if as_ss else G
+    t = np.linspace(0.0, 5.0, 501)
+    u = np.sin(3.0 * t)
+    x0 = [0.3, -1.0, 2.0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # python-control: X0 of a TF is in its own realisation
+        ref = control.forced_response(sys, t, u, X0=x0).outputs
+    for method in ("exact", "rk"):
+        y = lti.simulate(sys, t, u, "foh", method=method, x0=x0)
+        assert lti.relative_error(y, ref) < 1e-11, method
+    free = lti.simulate(sys, t, np.zeros_like(t), x0=x0)
+    assert free[0] == pytest.approx(float((control.ss(G).C @ np.array(x0))[0]), rel=1e-12)
+    np.testing.assert_array_equal(lti.simulate(sys, t, u, x0=None), lti.simulate(sys, t, u))
+    np.testing.assert_array_equal(lti.simulate(sys, t, u, x0=[0, 0, 0]), lti.simulate(sys, t, u))
+
+
+@pytest.mark.parametrize(
+    "x0, match",
+    [([1.0, 2.0], "x0 has 2 entries but sys has 3 states"), ([1.0, np.nan, 0.0], "x0 contains NaN"),
+     (["a", 1, 2], "x0 must be a vector")],
+)  # fmt: skip
+def test_x0_bad_input(x0, match):
+    G = control.tf([1.0], [1.0, 2.0, 2.0, 1.0])
+    with pytest.raises(ValueError, match=match):
+        lti.simulate(G, np.arange(5) * 0.1, np.ones(5), x0=x0)
+
+
+def test_the_first_docstring_line_says_the_default_hold_and_how_python_control_differs():
+    first = lti.simulate.__doc__.splitlines()[0]
+    assert "held constant between samples by default" in first and "python-control" in first and '"foh"' in first
+    # and it is true: the default is the zero-order hold, python-control's forced_response is "foh"
+    G = control.tf([1.0], [1.0, 1.0])
+    t = np.arange(50) * 0.1
+    u = np.random.default_rng(0).standard_normal(50)
+    ref = control.forced_response(G, t, u).outputs
+    assert lti.relative_error(lti.simulate(G, t, u, "foh"), ref) < 1e-13
+    assert lti.relative_error(lti.simulate(G, t, u), ref) > 1e-3
+
+
+def test_the_non_uniform_grid_hint_names_what_each_method_accepts():
+    G = control.tf([1.0], [1.0, 1.0])
+    t = np.array([0.0, 0.1, 0.3, 0.35, 0.6])
+    u = np.array([0.0, 1.0, -1.0, 0.5, 0.2])
+    with pytest.raises(ValueError, match="uniformly spaced") as err:
+        lti.simulate(G, t, u)
+    msg = str(err.value)
+    assert "method='rk' (any spacing" in msg and "method='ilt'" in msg and "only for a constant input" in msg
+    # the hint is right: rk takes this grid with this input, ilt takes it with a constant one
+    y = lti.simulate(G, t, u, method="rk")
+    fine = np.arange(13) * 0.05  # every t is on this uniform grid; the input held as on the coarse one
+    held = u[np.searchsorted(t, fine + 1e-12, side="right") - 1]
+    exact = lti.simulate(G, fine, held)
+    np.testing.assert_allclose(y, exact[np.round(t / 0.05).astype(int)], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(lti.simulate(G, t, np.ones(5), method="ilt"), 1 - np.exp(-t), rtol=1e-12)
+    with pytest.raises(ValueError, match="only for a constant input|needs a constant input"):
+        lti.simulate(G, t, u, method="ilt")
+    with pytest.raises(ValueError, match="use method='ilt'"):
+        lti.step(G, t, method="exact")

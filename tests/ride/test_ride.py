@@ -345,6 +345,63 @@ def test_iso_files_bad_cells(tmp_path: Path, name, loader, old, new, match) -> N
         loader(p)
 
 
+# --------------------------------------------------------------------------- ride from a spectral density
+
+
+def test_third_octave_from_psd_integrates_each_band() -> None:
+    f = np.linspace(0.5, 20.0, 8000)
+    S = 0.01 * (1 + f / 5)  # (m/s^2)^2/Hz
+    s = ride.third_octave_from_psd(f, S, f_min_hz=1.0, f_max_hz=10.0)
+    lo, hi = s.bands["lower_hz"].to_numpy(), s.bands["upper_hz"].to_numpy()
+    exact = 0.01 * ((hi - lo) + (hi**2 - lo**2) / 10)  # integral of the straight line over each band
+    np.testing.assert_allclose(s.rms**2, exact, rtol=1e-10)
+    assert math.isnan(s.duration_s)
+    assert s.total_rms == pytest.approx(math.sqrt(0.01 * (19.5 + (20.0**2 - 0.5**2) / 10)), rel=1e-12)
+
+
+def test_third_octave_of_a_psd_agrees_with_that_of_a_record() -> None:
+    """A white-noise record of s.d. sigma sampled at dt has the flat one-sided density 2 sigma^2 dt."""
+    dt, sigma = 0.005, 0.3
+    t = np.arange(400_000) * dt
+    a = np.random.default_rng(4).normal(0.0, sigma, t.size)
+    rec = ride.third_octave_spectrum(t, a, f_min_hz=1.0, f_max_hz=40.0)
+    f = np.linspace(0.5, 50.0, 5000)
+    psd = ride.third_octave_from_psd(f, np.full(f.size, 2 * sigma**2 * dt), f_min_hz=1.0, f_max_hz=40.0)
+    # each band's mean square from 2000 s of record: relative s.d. 1/sqrt(B T), B the bandwidth: 2.3 % at 1 Hz
+    rel = 1 / np.sqrt((psd.bands["upper_hz"] - psd.bands["lower_hz"]).to_numpy() * t[-1])
+    assert np.all(np.abs(rec.rms**2 / psd.rms**2 - 1) < 4 * rel)
+
+
+def test_assess_1974_in_one_call_from_a_psd_or_a_record() -> None:
+    f = np.linspace(0.5, 100.0, 20000)
+    S = np.full(f.size, 0.1)
+    r = ride.assess_1974(psd=(f, S))
+    bands = ride.third_octave_from_psd(f, S, f_min_hz=1.0, f_max_hz=80.0)
+    by_hand = ride.allowable_exposure_1974(bands.f_hz, bands.rms)
+    assert r.hours == by_hand.hours and r.limiting_f_hz == by_hand.limiting_f_hz
+    np.testing.assert_array_equal(r.spectrum.rms, bands.rms)
+    assert str(r) == "5.3 h"
+    t = np.arange(200_000) * 0.005
+    a = np.random.default_rng(4).normal(0.0, 1.0, t.size)
+    rr = ride.assess_1974(record=(t, a), f_max_hz=63.0, boundary="reduced comfort")
+    spec = ride.third_octave_spectrum(t, a, f_min_hz=1.0, f_max_hz=63.0)
+    assert rr.hours == ride.allowable_exposure_1974(spec.f_hz, spec.rms, boundary="reduced comfort").hours
+
+
+def test_assessment_draws_itself() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    f = np.linspace(0.5, 100.0, 2000)
+    r = ride.assess_1974(psd=(f, np.full(f.size, 0.1)))
+    ax = r.plot()
+    assert len(ax.get_lines()) == 2
+    np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), r.bands["a_rms_m_s2"])
+    plt.close("all")
+
+
 # --------------------------------------------------------------------------- bad input
 NAN = math.nan
 _DISCRETE = control.tf([1.0], [1.0, 0.5], 0.1)  # discrete-time, dt = 0.1 s
@@ -370,6 +427,17 @@ def _cell(lines: list[str], row: int, col: int, value: str) -> list[str]:
 
 #: Each bad input raises the error class and a message naming the problem (a key phrase of it).
 BAD_INPUT = [
+    pytest.param(lambda p: ride.third_octave_from_psd(_F_GRID, np.ones(50), f_min_hz=0.1, f_max_hz=10.0), ValueError,
+                 r"beyond the density's grid", id="ride.third_octave_from_psd.beyond_grid"),  # fmt: skip
+    pytest.param(lambda p: ride.third_octave_from_psd(_F_GRID, -np.ones(50), f_min_hz=1.0, f_max_hz=5.0), ValueError,
+                 r"psd must not be negative", id="ride.third_octave_from_psd.negative"),  # fmt: skip
+    pytest.param(lambda p: ride.assess_1974(), ValueError, r"give the vibration as", id="ride.assess_1974.neither"),
+    pytest.param(lambda p: ride.assess_1974(psd=(_F_GRID, np.ones(50)), record=(_T_REC, np.sin(_T_REC))), ValueError,
+                 r"one of the two", id="ride.assess_1974.both"),  # fmt: skip
+    pytest.param(lambda p: ride.assess_1974(psd=(_F_GRID, np.ones(50)), f_min_hz=0.5), ValueError,
+                 r"the 1974 curves cover 1-80 Hz", id="ride.assess_1974.below_1_hz"),  # fmt: skip
+    pytest.param(lambda p: ride.assess_1974(psd=(_F_GRID, np.ones(50))), ValueError, r"beyond the density's grid",
+                 id="ride.assess_1974.grid_too_short"),  # fmt: skip
     pytest.param(
         lambda p: ride.load_iso2631_1974_levels(_csv(p, "iso2631_1974_fdp_levels.csv", lambda L: L[:1])),
         ValueError,

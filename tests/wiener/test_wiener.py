@@ -187,6 +187,78 @@ def test_bad_input_helpers(call, match: str) -> None:
         call()
 
 
+# --------------------------------------------------------------------------- results that answer the usual questions
+
+_P1 = control.tf([1.0], [1.0, 1.0])
+_D1 = control.tf([1.0], [1.0, 2.0])
+
+
+def test_design_carries_its_closed_loop_and_margins() -> None:
+    d = wiener.design(_P1, _D1, 0.1, lam=0.01)
+    ref = wiener.loop(_P1, _D1, 0.1, d.C)
+    np.testing.assert_allclose(np.sort_complex(d.poles), np.sort_complex(ref.poles), rtol=1e-12)
+    assert d.stable and d.loop.g_var == pytest.approx(d.g_var, rel=1e-8)  # the loop's g^2 is the design's
+    gm, pm, _, _, wgc, _ = control.stability_margins(d.C * _P1)
+    assert d.margins.phase_margin == pytest.approx(pm, rel=1e-6)
+    assert d.margins.gain_crossover == pytest.approx(wgc, rel=1e-6)
+    assert math.isinf(d.margins.gain_margin) and math.isinf(gm)
+    # an actuator in the loop: a lag costs phase margin, and the loop has its pole
+    lag = control.tf([5.0], [1.0, 5.0])
+    da = wiener.design(_P1, _D1, 0.1, lam=0.01, actuator=lag)
+    assert da.margins.phase_margin < d.margins.phase_margin - 10
+    assert da.poles.size == d.poles.size + 1 and da.H is not None
+    np.testing.assert_allclose(np.asarray(control.evalfr(da.margins.loop_gain, 2j)),
+                               np.asarray(control.evalfr(d.C * lag * _P1, 2j)), rtol=1e-10)  # fmt: skip
+
+
+def test_design_without_a_proper_controller_says_so() -> None:
+    d = wiener.design(control.tf([1.0], [1.0, 2.0, 1.0]), _D1, 0.1, lam=0.0)
+    assert d.C is None
+    with pytest.raises(ValueError, match="no proper controller"):
+        _ = d.loop
+
+
+def test_lqg_design_gives_its_gains_and_the_separation_principle_holds() -> None:
+    P, D, M, lam = heave.flat_plate_heave(), sea.sea_filter(4), math.sqrt(0.001), 0.01
+    q = wiener.lqg_design(P, D, M, lam)
+    n = q.A.shape[0]
+    assert q.K.shape == (1, n) and q.L.shape == (n, 1)
+    np.testing.assert_array_equal(q.C.num[0][0], wiener.lqg_controller(P, D, M, lam).num[0][0])
+    # closed-loop poles = eig(A - B K) and eig(A - L C_y) (P strictly proper): the separation principle
+    expected = np.concatenate([np.linalg.eigvals(q.A - q.B @ q.K), np.linalg.eigvals(q.A - q.L @ q.C_y)])
+    got = q.poles
+    assert got.size == expected.size and q.stable
+    d = np.abs(got[:, None] - expected[None, :])
+    assert np.max(np.min(d, axis=1) / np.maximum(np.abs(got), 1.0)) < 1e-6
+    # K is the LQR gain of the stacked model for the weights of g^2 + lam u^2
+    K, _, _ = control.lqr(q.A, q.B, q.C_g.T @ q.C_g, np.array([[lam]]))
+    np.testing.assert_allclose(q.K, np.asarray(K), rtol=1e-8)
+
+
+def test_margins_of_a_textbook_loop() -> None:
+    m = wiener.margins(control.tf([1.0], [1.0, 2.0, 1.0, 0.0]))  # 1 / (s (s + 1)^2): |L(j1)| = 1/2 at -180 deg
+    assert m.gain_margin == pytest.approx(2.0, rel=1e-9) and m.gain_margin_db == pytest.approx(6.0206, rel=1e-4)
+    assert m.phase_crossover == pytest.approx(1.0, rel=1e-9)
+    assert 0 < m.phase_margin < 90
+
+
+_INTENSITIES = [("two-sided G3", 1.0), ("one-sided Hz", 0.5), ("one-sided rad/s", math.pi),
+                ("two-sided rad/s", 2 * math.pi)]  # fmt: skip
+
+
+@pytest.mark.parametrize(("convention", "q"), _INTENSITIES)
+def test_white_noise_intensity_per_convention(convention: str, q: float) -> None:
+    assert wiener.noise_intensity(convention) == pytest.approx(q, rel=1e-15)
+    x = wiener.white_noise(np.random.default_rng(2), 200_000, 0.01, convention=convention)
+    assert x.var() * 0.01 == pytest.approx(q, rel=4 * math.sqrt(2 / 200_000))  # 4 s.d. of a sample variance
+
+
+def test_white_noise_default_is_unchanged_bit_for_bit() -> None:
+    a = wiener.white_noise(np.random.default_rng(9), 1000, 0.02)
+    b = np.random.default_rng(9).standard_normal(1000) / math.sqrt(0.02)
+    np.testing.assert_array_equal(a, b)
+
+
 # --------------------------------------------------------------------------- bad input
 NAN = math.nan
 _UNSTABLE = control.tf([1.0], [1.0, -1.0])  # a pole at s = +1
@@ -199,6 +271,14 @@ _NOISE = math.sqrt(0.001)  # a constant measurement-noise level
 
 #: Each bad input raises the error class and a message naming the problem (a key phrase of it).
 BAD_INPUT = [
+    pytest.param(lambda p: wiener.white_noise(np.random.default_rng(1), 10, 0.1, convention="Hz"), ValueError,
+                 r"convention must be one of", id="wiener.white_noise.convention"),  # fmt: skip
+    pytest.param(lambda p: wiener.noise_intensity("per Hz"), ValueError, r"convention must be one of",
+                 id="wiener.noise_intensity.convention"),  # fmt: skip
+    pytest.param(lambda p: wiener.lqg_design(_PLANT, _SEA4, _NOISE, 0.0), ValueError, r"LQR weight R = lam is zero",
+                 id="wiener.lqg_design.lambda_zero"),  # fmt: skip
+    pytest.param(lambda p: wiener.design(_PLANT, _SEA4, _NOISE, 0.01, actuator="A").loop, ValueError,
+                 r"actuator must be a transfer function or a number", id="wiener.Design.loop_actuator"),  # fmt: skip
     pytest.param(
         lambda p: wiener.h2_norm2(_UNSTABLE),
         ValueError,
