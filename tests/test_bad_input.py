@@ -1810,7 +1810,7 @@ LEAF_TO_ID = {
     "whatif": "whatif",
     "wiener.feedback_system": "feedback_system",
     "wiener.lqg": "lqg",
-    "wiener.margins": "wiener",
+    "wiener.stability": "wiener",
     "wiener.noise": "wiener",
     "wiener.optimal": "wiener",
     "wiener.spectral_factorisation": "spectral_factorisation",

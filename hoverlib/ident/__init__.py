@@ -15,9 +15,9 @@ from the Jacobian at the optimum.
 :mod:`hoverlib.ident.search`
     the thesis's Powell with its Coggins line search, and DFP;
 :mod:`hoverlib.ident.fit`
-    the costs (Eqs 3.12-3.14), :func:`fit_tf` and its :class:`FitResult`;
+    the costs (Eqs 3.12-3.14), :func:`~hoverlib.ident.fit_tf` and its :class:`~hoverlib.ident.FitResult`;
 :mod:`hoverlib.ident.chain`
-    :func:`fit_chain`, a chain of blocks with a trace after each (Eqs 7.1-7.3);
+    :func:`~hoverlib.ident.fit_chain`, a chain of blocks with a trace after each (Eqs 7.1-7.3);
 :mod:`hoverlib.ident.uncertainty`
     covariance, Cramér-Rao bound, delta method.
 """

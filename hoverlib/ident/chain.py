@@ -2,7 +2,7 @@
 
 The thesis identifies ``G_alphaL`` (Eq 7.2) and ``G_LC`` (Eq 7.3) from one servo
 step with blade angle, loop pressure and cushion pressure recorded together,
-``G_alpha`` known (section 7.1.1). :func:`fit_chain` is that fit; it takes the
+``G_alpha`` known (section 7.1.1). :func:`~hoverlib.ident.fit_chain` is that fit; it takes the
 same :class:`~hoverlib.ident.experiment.Experiment` as :func:`hoverlib.ident.fit_tf`
 and returns the same fields, with the block models and their covariance.
 """
@@ -34,7 +34,7 @@ __all__ = ["ChainFitResult", "fit_chain"]
 
 @dataclass
 class ChainFitResult:
-    """Result of :func:`fit_chain`.
+    """Result of :func:`~hoverlib.ident.fit_chain`.
 
     Attributes
     ----------
@@ -47,7 +47,7 @@ class ChainFitResult:
     cost : float
         ``J`` of Eq 3.13 over the recorded traces.
     nfev, success, method, x, cov, noise_sd, x0, message, nit, raw
-        As in :class:`FitResult`; ``x`` stacks the unknown blocks' parameters in block order.
+        As in :class:`~hoverlib.ident.FitResult`; ``x`` stacks the unknown blocks' parameters in block order.
     start_blocks : list of control.TransferFunction
         The start model of each block.
     start_cost : float
@@ -83,7 +83,7 @@ class ChainFitResult:
 
     @property
     def estimate(self) -> Estimate:
-        """:class:`Estimate` of the fit; its model is the list of block ZPKs."""
+        """:class:`~hoverlib.ident.Estimate` of the fit; its model is the list of block ZPKs."""
         return Estimate(self.x, self.cov, self._model_at)
 
     def sd(self, quantity: Callable[[list], float]) -> float:
@@ -114,12 +114,13 @@ class ChainFitResult:
 
     @property
     def names(self) -> list[str]:
-        """The name of each entry of :attr:`x`: the block, then its parameter (``"G_2 (p_L): ln zeta_1"``)."""
+        """The name of each entry of ``x``: the block, then its parameter (``"G_2 (p_L): ln zeta_1"``)."""
         return [f"{self.block_name(b)}: {n}" for b in sorted(self.parametrisations)
                 for n in self.parametrisations[b].names()]  # fmt: skip
 
     def summary(self, level: float = 0.95) -> FitSummary:
-        """Each identified block in its user's terms, with s.d. and confidence intervals (as :meth:`FitResult.summary`).
+        """Each identified block in its user's terms, with s.d. and confidence intervals (as
+        :meth:`~hoverlib.ident.FitResult.summary`).
 
         The quantities of every unknown block (DC gain, real poles and zeros, ``omega_n`` and
         ``zeta`` of each pair), named after the block; the known blocks are not estimated.
@@ -198,7 +199,7 @@ def _chain_model(pars: Mapping[int, Parametrisation], fixed: Mapping[int, Any], 
 
 
 class _LazyZPK:
-    """Zeros, poles and gain as lists (the fast path), convertible to :class:`ZPK` on demand."""
+    """Zeros, poles and gain as lists (the fast path), convertible to :class:`~hoverlib.lti.factors.ZPK` on demand."""
 
     __slots__ = ("zeros", "poles", "gain")
 
@@ -209,7 +210,7 @@ class _LazyZPK:
         return iter((self.zeros, self.poles, self.gain))
 
     def printed(self):
-        """The printed factors (as :meth:`hoverlib.lti.factors.ZPK.printed`)."""
+        """The linear and quadratic factors (as :meth:`hoverlib.lti.factors.ZPK.printed`)."""
         return ZPK(*self).printed()
 
     @property
@@ -279,7 +280,7 @@ def fit_chain(
     known : dict, optional
         ``{block index: TransferFunction}`` of blocks held fixed (e.g. ``{0: G_alpha}``).
     method, parametrisation, trace_weights, hold, options
-        As in :func:`fit_tf` (``trace_weights``: one per block).
+        As in :func:`~hoverlib.ident.fit_tf` (``trace_weights``: one per block).
     x0 : dict, optional
         ``{block index: TransferFunction}`` start models of unknown blocks. A block
         without one gets the SRIVC start from its own output trace, driven by the model

@@ -4,15 +4,16 @@ Section 3.1.2 of the thesis ("Design of experiments") and every identification o
 Chapter 7 work on records of the same shape: an input applied to the rig and one
 or more output traces recorded at the same instants (blade angle, loop and
 cushion pressure after one servo step; heave, cushion pressure and acceleration
-over a wave train). :class:`Experiment` holds such a record, measured or
+over a wave train). :class:`~hoverlib.ident.experiment.Experiment` holds such a record, measured or
 **surrogate**; :func:`hoverlib.ident.fit_tf` and :func:`hoverlib.ident.fit_chain`
-both take it, and :mod:`hoverlib.craft.surrogate` builds it.
+both take it; a simulated (surrogate) experiment is one whose traces come from a model
+with seeded noise.
 
 Like python-control's ``TimeResponseData``, a single-trace experiment unpacks
 like a tuple, ``t, u, y = exp``, and an experiment draws itself
-(:meth:`Experiment.plot`).
+(:meth:`~hoverlib.ident.experiment.Experiment.plot`).
 
-Vocabulary used across the book: ``dt`` is the sampling interval (s), ``hold``
+Vocabulary used across the library: ``dt`` is the sampling interval (s), ``hold``
 the input between samples (``"zoh"`` constant, ``"foh"`` linear), ``rng`` a
 random generator or its integer seed.
 """

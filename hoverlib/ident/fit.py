@@ -8,15 +8,15 @@ between the measured and the model output (Eq 3.12, or Eqs 3.13-3.14 for several
 traces at once) with Powell's conjugate-direction search or the
 Davidon-Fletcher-Powell search (:mod:`hoverlib.ident.search`).
 
-This module provides the costs (:func:`cost`, :func:`multi_trace_cost`), the fits
-(:func:`fit_tf` for one model and one or several traces, :func:`fit_chain` for a
+This module provides the costs (:func:`~hoverlib.ident.cost`, :func:`~hoverlib.ident.multi_trace_cost`), the fits
+(:func:`~hoverlib.ident.fit_tf` for one model and one or several traces, :func:`~hoverlib.ident.fit_chain` for a
 chain of blocks with a trace after each, as the thesis identifies Eqs 7.2-7.3) and
-their results, with the covariance of the estimate (:attr:`FitResult.cov`) and the
-delta method to any quantity of the model (:func:`delta_method`).
+their results, with the covariance of the estimate (:attr:`~hoverlib.ident.FitResult.cov`) and the
+delta method to any quantity of the model (:func:`~hoverlib.ident.delta_method`).
 
 Model outputs are the exact response of the model, from rest, to the experiment's
 input under its hold (``"zoh"``: constant between samples; ``"foh"``: linear),
-computed by the book's one simulator through its checked-once fast path
+computed by :mod:`hoverlib.lti` through its checked-once fast path
 (:class:`hoverlib.lti.SampledInput`). ``fit_tf(..., initial_state=True)`` also
 estimates the state at the first sample (the free response is projected out of
 the residuals).
@@ -33,7 +33,7 @@ with ``J`` the Jacobian of the model outputs (central differences), ``Omega`` th
 cost's weights (``omega_j omega_i``) and ``Sigma`` each trace's noise variance
 estimated from its residuals. When the weights are inverse noise variances this is
 the usual ``sigma^2 (J^T J)^{-1}``; at the true model with the true noise it is the
-Cramér-Rao bound (:meth:`FitResult.cramer_rao`).
+Cramér-Rao bound (:meth:`~hoverlib.ident.FitResult.cramer_rao`).
 """
 
 from __future__ import annotations
@@ -98,7 +98,7 @@ def _as_experiments(experiments: Any) -> list[Experiment]:
 
 @dataclass
 class FitResult:
-    """Result of :func:`fit_tf`.
+    """Result of :func:`~hoverlib.ident.fit_tf`.
 
     Attributes
     ----------
@@ -168,11 +168,11 @@ class FitResult:
 
     @property
     def estimate(self) -> Estimate:
-        """:class:`Estimate` of the fit (``x``, ``cov``, map to the model)."""
+        """:class:`~hoverlib.ident.Estimate` of the fit (``x``, ``cov``, map to the model)."""
         return Estimate(self.x, self.cov, lambda v: ZPK(*self.parametrisation.zpk(v)))
 
     def sd(self, quantity: Callable[[ZPK], float]) -> float:
-        """Standard deviation of ``quantity(zpk)`` by the delta method (:func:`delta_method`)."""
+        """Standard deviation of ``quantity(zpk)`` by the delta method (:func:`~hoverlib.ident.delta_method`)."""
         return delta_method(self, quantity)[1]
 
     def outputs(self) -> list[np.ndarray]:
@@ -183,7 +183,7 @@ class FitResult:
         """The Cramér-Rao bound of this experiment design at the model ``truth`` (same orders and structure).
 
         ``noise_sd``: the true noise s.d. per experiment (default: each surrogate
-        experiment's own ``noise_sd``). Returns an :class:`Estimate` at the true parameters.
+        experiment's own ``noise_sd``). Returns an :class:`~hoverlib.ident.Estimate` at the true parameters.
         """
         par = Parametrisation(self.parametrisation.kind, self.parametrisation.n_zeros,
                               self.parametrisation.n_poles, stabilise(control.tf(truth)))  # fmt: skip
@@ -196,7 +196,7 @@ class FitResult:
 
     @property
     def names(self) -> list[str]:
-        """The name of each entry of :attr:`x` (:meth:`Parametrisation.names`)."""
+        """The name of each entry of :attr:`x` (:meth:`~hoverlib.ident.parametrisation.Parametrisation.names`)."""
         return self.parametrisation.names()
 
     def summary(self, level: float = 0.95) -> FitSummary:
@@ -206,7 +206,7 @@ class FitResult:
         ``omega_n`` (rad/s) and damping ratio ``zeta`` of each complex pair, from the
         covariance :attr:`cov` by the delta method; with the covariance of those
         quantities and of the fit's own parameters as named tables
-        (:class:`~hoverlib.ident.summary.FitSummary`; ``print`` it for a table).
+        (:class:`~hoverlib.ident.FitSummary`; ``print`` it for a table).
 
         Examples
         --------

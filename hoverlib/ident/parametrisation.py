@@ -1,7 +1,7 @@
 """The model parametrisations of Chapter 3: coefficients (Eq 3.1) or poles and zeros.
 
 Section 3.2.2 estimates "the best possible set of coefficients or poles/zeros of
-the model transfer function". :class:`Parametrisation` maps a parameter vector
+the model transfer function". :class:`~hoverlib.ident.parametrisation.Parametrisation` maps a parameter vector
 ``x`` to a model of given orders, in factored form ``(zeros, poles, gain)`` that
 :class:`hoverlib.lti.SampledInput` simulates without expanding a polynomial.
 """

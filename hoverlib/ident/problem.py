@@ -1,7 +1,7 @@
 """The fitting problem shared by :func:`~hoverlib.ident.fit_tf` and :func:`~hoverlib.ident.fit_chain`.
 
-The checked traces of a fit, the checks of its arguments, and :func:`minimise`, which runs
-one of the searches (:data:`METHODS`) on a residual vector.
+The checked traces of a fit, the checks of its arguments, and :func:`~hoverlib.ident.problem.minimise`, which runs
+one of the searches (:data:`~hoverlib.ident.METHODS`) on a residual vector.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from hoverlib.ident.search import minimize_dfp, minimize_powell_thesis
 
 __all__ = ["METHODS", "Trace", "check_data", "check_method", "check_samples", "minimise", "resolve_holds"]
 
-#: The searches of :func:`fit_tf` and :func:`fit_chain` (the optimiser is ``method``).
+#: The searches of :func:`~hoverlib.ident.fit_tf` and :func:`~hoverlib.ident.fit_chain` (the optimiser is ``method``).
 METHODS = ("powell", "dfp", "least_squares", "powell_thesis")
 
 
@@ -57,11 +57,12 @@ _SEARCH_DEFAULTS: dict[str, dict[str, Any]] = {
 
 
 def minimise(method: str, model_residuals, x0: np.ndarray, options: dict | None, J0: float) -> dict[str, Any]:
-    """Run one of :data:`METHODS` on the residuals ``model_residuals(x)`` (weighted errors over ``sqrt(J0)``).
+    """Run one of :data:`~hoverlib.ident.METHODS` on the residuals ``model_residuals(x)`` (weighted errors over
+    ``sqrt(J0)``).
 
     A non-finite residual vector (an overflowing or rejected model) is replaced by a
-    penalty of cost ``_PENALTY``. Returns the fields that :class:`FitResult` and
-    :class:`ChainFitResult` share.
+    penalty of cost ``_PENALTY``. Returns the fields that :class:`~hoverlib.ident.FitResult` and
+    :class:`~hoverlib.ident.ChainFitResult` share.
     """
     calls = 0
 

@@ -5,16 +5,16 @@ searches (section 3.2.2):
 
 * **Powell's conjugate-direction method** (section 3.2.5, Appendix E), which needs no
   derivatives, with the "advanced Coggins unidimensional search" that brackets the
-  minimum along each direction: :func:`minimize_powell_thesis` and
-  :func:`coggins_line_search`;
+  minimum along each direction: :func:`~hoverlib.ident.search.minimize_powell_thesis` and
+  :func:`~hoverlib.ident.search.coggins_line_search`;
 * the **Davidon-Fletcher-Powell** quasi-Newton method (section 3.2.6), which builds up
   the inverse Hessian from gradients (here central finite differences):
-  :func:`minimize_dfp`.
+  :func:`~hoverlib.ident.search.minimize_dfp`.
 
 Both are *custom methods* for :func:`scipy.optimize.minimize`: pass
 ``method=minimize_powell_thesis`` or ``method=minimize_dfp`` and they return an
 :class:`scipy.optimize.OptimizeResult` like any SciPy method. SciPy's own Powell
-(Brent line searches) is the library baseline the Appendix E page compares with; SciPy
+(Brent line searches) is the modern baseline to compare them with; SciPy
 has no DFP.
 
 DFP
@@ -192,7 +192,7 @@ def minimize_powell_thesis(
     Each stage ``k`` (Appendix E):
 
     * **Step 1**: minimise ``J`` along each of the ``n`` directions in turn from the last
-      point, with :func:`coggins_line_search`, giving ``z_1 .. z_n``;
+      point, with :func:`~hoverlib.ident.search.coggins_line_search`, giving ``z_1 .. z_n``;
     * **Step 2**: take the extra point ``2 z_n - z_0``;
     * **Step 3**: with ``Delta`` the largest single decrease (direction ``m``),
       ``J1 = J(z_0)``, ``J2 = J(z_n)``, ``J3 = J(2 z_n - z_0)``, test
@@ -220,12 +220,11 @@ def minimize_powell_thesis(
     step : float
         Initial step of the line searches (later steps adapt to the previous ``lambda``).
     line_tol : float
-        Relative tolerance of :func:`coggins_line_search`.
+        Relative tolerance of :func:`~hoverlib.ident.search.coggins_line_search`.
     test : {"powell1964", "printed"}
         ``"powell1964"`` uses ``(J1 - J2 - Delta)**2`` as in Powell (1964) and
         Himmelblau (1972); ``"printed"`` uses ``(J1 - J2 - Delta)`` without the square, as
-        Appendix E prints it (a misprint: the two sides then differ in dimension, see the
-        Errata page).
+        the thesis's Appendix E writes it (a slip: the two sides then differ in dimension).
     tol : float, optional
         From ``minimize(tol=...)``: sets ``xtol``.
 

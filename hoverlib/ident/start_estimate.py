@@ -1,7 +1,7 @@
 """A start model from the data alone, for the searches of Chapter 3 (SRIVC).
 
 The thesis needed a hand-chosen start for its searches (for Eq 7.1, the sixth-order
-model of its reference 64). The book finds one from the data: the simplified
+model of its reference 64). This module finds one from the data: the simplified
 refined instrumental-variable method for continuous-time models (SRIVC; Young and
 Jakeman 1980, the initialiser of MATLAB's ``tfest``). The equation error
 ``A(s) y - B(s) u`` is made linear in the coefficients by state-variable
@@ -107,7 +107,7 @@ def start_estimate(
     The first filter bandwidth is chosen from a logarithmic grid between ``2/T`` and
     ``0.3 pi/dt`` by the output-error cost (Eq 3.13) of the resulting models; the best
     stabilised model over all iterates is returned (unstable poles reflected,
-    :func:`stabilise`).
+    :func:`~hoverlib.ident.start_estimate.stabilise`).
 
     Parameters
     ----------
@@ -141,7 +141,7 @@ def srivc(
     n_bandwidths: int = 8,
     max_iter: int = 15,
 ) -> tuple[control.TransferFunction, np.ndarray]:
-    """:func:`start_estimate` and the poles of the best estimate *before* reflection.
+    """:func:`~hoverlib.ident.start_estimate.start_estimate` and the poles of the best estimate *before* reflection.
 
     Poles in the right half-plane there are the data's evidence of an unstable plant.
     """

@@ -2,10 +2,10 @@
 
 The searches work in a parametrisation chosen for the search (logarithms of decay rates,
 DC-gain form: :mod:`hoverlib.ident.parametrisation`), and the covariance of a fit is in
-those parameters. :func:`summarise` carries it, by the delta method, to the quantities a
+those parameters. :func:`~hoverlib.ident.summary.summarise` carries it, by the delta method, to the quantities a
 control engineer reads off a model, each with its standard deviation and a confidence
 interval at a stated level, and their covariance as a table with named rows and columns
-(:class:`FitSummary`). :meth:`hoverlib.ident.FitResult.summary` and
+(:class:`~hoverlib.ident.FitSummary`). :meth:`hoverlib.ident.FitResult.summary` and
 :meth:`hoverlib.ident.ChainFitResult.summary` call it.
 
 The intervals are the normal (first-order) ones, ``value +/- z sd`` with ``z`` the
@@ -145,14 +145,15 @@ def summarise(
     success: bool = True,
     message: str = "",
 ) -> FitSummary:
-    """The :class:`FitSummary` of an estimate: ``quantities(model)`` with their covariance by the delta method.
+    """The :class:`~hoverlib.ident.FitSummary` of an estimate: ``quantities(model)`` with their covariance by the
+    delta method.
 
     Parameters
     ----------
     est : Estimate
         Parameters, covariance and the map to the model.
     quantities : callable
-        ``quantities(model) -> {name: (value, unit)}`` (:func:`model_quantities`).
+        ``quantities(model) -> {name: (value, unit)}`` (:func:`~hoverlib.ident.summary.model_quantities`).
     names : sequence of str
         The name of each parameter of ``est.x``.
     level : float

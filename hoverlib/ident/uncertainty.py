@@ -1,7 +1,7 @@
 """The uncertainty of an identified model: Gauss-Newton covariance, Cramér-Rao bound and the delta method.
 
 A fit's parameters ``x`` (:mod:`hoverlib.ident`) are in the parametrisation's log and
-DC-gain form; the ledger's quantities are coefficients of printed factors. This
+DC-gain form; the quantities a user reads are poles, zeros, factors and gains. This
 module holds the covariance of ``x`` at an optimum, the Cramér-Rao bound of an
 experiment at the true model, and the one delta-method helper that carries either
 to any quantity of the model:
@@ -74,7 +74,8 @@ class Estimate:
         return float(quantity(self.model_at(self.x)))
 
     def sd(self, quantity: Callable[[Any], float]) -> float:
-        """Standard deviation of ``quantity`` of the model, by the delta method (:func:`delta_method`)."""
+        """Standard deviation of ``quantity`` of the model, by the delta method
+        (:func:`~hoverlib.ident.delta_method`)."""
         return delta_method(self, quantity)[1]
 
 
@@ -83,7 +84,7 @@ def delta_method(est: Any, quantity: Callable[[Any], float]) -> tuple[float, flo
 
     ``sd^2 = g^T cov g`` with ``g`` the central-difference gradient of
     ``quantity(model_at(x))`` with respect to the fit's parameters ``x`` (which are in
-    log and DC-gain form, not the ledger's quantities). ``quantity`` takes the model
+    log and DC-gain form, not in the user's quantities). ``quantity`` takes the model
     (:class:`~hoverlib.lti.factors.ZPK`, or the list of block ZPKs of a chain), e.g.
     ``lambda m: m.printed().pole_quads[0][1]``.
     """
@@ -97,7 +98,7 @@ def delta_method(est: Any, quantity: Callable[[Any], float]) -> tuple[float, flo
 def jacobian(f: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
     """Central-difference Jacobian of the vector function ``f`` at ``x`` (rows: outputs), steps ``1e-6 max(|x_i|, 1)``.
 
-    The gradient of the delta method (:func:`delta_method`); a non-finite output gives a
+    The gradient of the delta method (:func:`~hoverlib.ident.delta_method`); a non-finite output gives a
     non-finite row.
     """
     cols = []

@@ -1,4 +1,4 @@
-"""Time responses of linear models: the book's one simulator, its realisations and partial fractions.
+"""Time responses of linear models: one exact simulator, realisations, partial fractions, factored forms.
 
 The thesis (Chapter 3, Appendix D) computes the response of a transfer function
 by Runge-Kutta integration of its companion realisation (Eq 3.3 / D.9) and by the
@@ -7,11 +7,13 @@ does both, plus the exact response of the sampled model under a zero- or
 first-order hold, which the identification costs use.
 
 :mod:`hoverlib.lti.response`
-    :func:`simulate`, :func:`simulate_zpk`, :func:`step`, :func:`impulse`;
+    :func:`~hoverlib.lti.simulate`, :func:`~hoverlib.lti.simulate_zpk`, :func:`~hoverlib.lti.step`,
+    :func:`~hoverlib.lti.impulse`;
 :mod:`hoverlib.lti.discretisation`
-    the exact discretisation under a hold (:func:`discretise`) and its fast path (:class:`SampledInput`);
+    the exact discretisation under a hold (:func:`~hoverlib.lti.discretise`) and its fast path
+    (:class:`~hoverlib.lti.SampledInput`);
 :mod:`hoverlib.lti.factors`
-    the factored form (zeros, poles, gain) and the thesis's printed factors;
+    the factored form (zeros, poles, gain) and the factors ``(s + a)``, ``(s^2 + b s + c)``;
 :mod:`hoverlib.lti.fractions`
     partial fractions, with clusters of near-repeated poles as blocks;
 :mod:`hoverlib.lti.realisation`

@@ -4,8 +4,8 @@ A route the thesis (Appendix D) did not have: the model is discretised exactly f
 input held constant (``"zoh"``) or linear (``"foh"``, the assumption of
 :func:`control.forced_response`) between samples, pole by pole from its partial
 fractions (:mod:`hoverlib.lti.fractions`), never from an expanded polynomial in ``z``.
-:class:`Discretisation` is one model for many records sampled at one ``dt``;
-:class:`SampledInput` is one record, checked once, for the responses of many models
+:class:`~hoverlib.lti.Discretisation` is one model for many records sampled at one ``dt``;
+:class:`~hoverlib.lti.SampledInput` is one record, checked once, for the responses of many models
 (what an identification cost evaluated thousands of times needs).
 """
 
@@ -61,7 +61,7 @@ _PAIR_SECTION_MIN_IMAG = 1e-3
 class Discretisation:
     """Exact sampled model of a continuous one, for a zero- or first-order hold input.
 
-    Built by :func:`discretise` / :func:`discretise_zpk`; call it on a 1-D input
+    Built by :func:`~hoverlib.lti.discretise` / :func:`~hoverlib.lti.discretise_zpk`; call it on a 1-D input
     array sampled every ``dt`` seconds (zero initial state at the first sample)
     to get the output at the same samples. Each simple pole is one first-order
     recursion ``v[k+1] = Phi v[k] + b1 u[k+1] + b0 u[k]`` with ``Phi = exp(p dt)``;
@@ -114,7 +114,7 @@ class Discretisation:
         return check_finite_output(self.run(u), self.poles)
 
     def run(self, u: np.ndarray) -> np.ndarray:
-        """:meth:`__call__` without checks (non-finite output is returned, not raised)."""
+        """The output for the input samples ``u``, as a call does, unchecked (a non-finite output is returned)."""
         y = self.direct * u
         u0 = u[0]
         lfilter = scipy.signal.lfilter
@@ -207,7 +207,7 @@ def _discretise_pf(pf: PartialFractions, dt: float, hold: str, poles: np.ndarray
 
 
 def discretise_zpk(z: object, p: object, k: float, dt: float, hold: str = "zoh") -> Discretisation:
-    """Exact sampled form of ``k prod(s - z) / prod(s - p)`` (see :class:`Discretisation`)."""
+    """Exact sampled form of ``k prod(s - z) / prod(s - p)`` (see :class:`~hoverlib.lti.Discretisation`)."""
     z, p, k = check_zpk(z, p, k)
     return _discretise_pf(partial_fractions_zpk(z, p, k), float(dt), hold, p)
 
@@ -227,7 +227,7 @@ class SampledInput:
     the ``hold`` once; :meth:`response` then gives the exact zero-state response of a
     model ``(z, p, k)`` to that input with no further checks, which is what a cost
     function evaluated thousands of times needs. It computes the same numbers as
-    :func:`simulate_zpk` (the same partial fractions and discretisation).
+    :func:`~hoverlib.lti.simulate_zpk` (the same partial fractions and discretisation).
 
     Parameters
     ----------

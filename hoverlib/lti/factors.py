@@ -4,14 +4,15 @@ The thesis prints its identified models as products of linear factors ``(s + a)`
 and quadratics ``(s^2 + b s + c)`` (Eqs 7.1-7.3, 7.10-7.12). This module holds
 that form once:
 
-* :func:`split_conjugates`, the one rule that sorts a conjugate-symmetric set of
+* :func:`~hoverlib.lti.factors.split_conjugates`, the one rule that sorts a conjugate-symmetric set of
   roots into real roots and upper-half-plane roots (used by :mod:`hoverlib.lti`,
-  the parametrisations and the pages alike);
-* :class:`ZPK`, zeros, poles and gain of ``k prod(s - z) / prod(s - p)``: what a
+  and the parametrisations alike);
+* :class:`~hoverlib.lti.factors.ZPK`, zeros, poles and gain of ``k prod(s - z) / prod(s - p)``: what a
   fit returns as ``FitResult.zpk`` (python-control 0.10 has no zpk type, so
-  ``.sys`` stays a ``TransferFunction``) and what pages and the ledger read the
-  printed factors from, never from expanded coefficients;
-* :class:`Printed`, the factors in the thesis's printed form.
+  ``.sys`` stays a ``TransferFunction``), from which the factors are read, never from
+  expanded coefficients;
+* :class:`~hoverlib.lti.factors.Printed`, the factors ``(s + a)`` and ``(s^2 + b s + c)``, the form in which
+  the thesis writes its models.
 """
 
 from __future__ import annotations
@@ -114,7 +115,7 @@ def siso_polys(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Numerator and denominator of a continuous-time SISO model, leading zeros stripped.
 
-    The one validation of a SISO model in the book (``name`` is the argument's name in
+    The one validation of a SISO model in the library (``name`` is the argument's name in
     the messages). ``proper=False`` admits an improper model (a controller being
     checked for properness); ``nonzero=True`` rejects an identically zero numerator.
 
@@ -158,14 +159,14 @@ def siso_polys(
 
 
 def siso_coefficients(sys: object) -> tuple[np.ndarray, np.ndarray]:
-    """Numerator and denominator of a continuous-time, proper SISO model (:func:`siso_polys`)."""
+    """Numerator and denominator of a continuous-time, proper SISO model (:func:`~hoverlib.lti.factors.siso_polys`)."""
     return siso_polys(sys)
 
 
 def zpk_data(sys: object) -> tuple[np.ndarray, np.ndarray, float]:
     """Zeros, poles and gain of a SISO continuous-time model: ``G(s) = k prod(s - z) / prod(s - p)``.
 
-    Roots by :func:`roots`. Raises ``ValueError`` for a MIMO, discrete-time or non-proper model.
+    Roots by :func:`~hoverlib.lti.factors.roots`. Raises ``ValueError`` for a MIMO, discrete-time or non-proper model.
     """
     num, den = siso_coefficients(sys)
     if not np.any(num):
@@ -213,7 +214,7 @@ def quadratic_of(a: complex, b: complex | None = None) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class Printed:
-    """A model in the thesis's printed form ``K prod(s + a) prod(s^2 + b s + c) / ...``.
+    """A model as linear and quadratic factors, ``K prod(s + a) prod(s^2 + b s + c) / ...`` (as the thesis writes them).
 
     Attributes
     ----------
@@ -236,7 +237,7 @@ class Printed:
 
         A fit may return two nearby real poles where the thesis prints a lightly damped
         quadratic (or the reverse); pairing the remaining real poles, slowest with fastest,
-        gives the quadratic ``(s + a_1)(s + a_2)`` to compare with the printed one.
+        gives the quadratic ``(s + a_1)(s + a_2)`` to compare with a quadratic of another model.
         Ascending in ``c``.
         """
         quads = list(self.pole_quads)
@@ -284,7 +285,7 @@ class ZPK:
 
     @classmethod
     def from_tf(cls, sys: object) -> ZPK:
-        """The factored form of a python-control SISO model (roots by :func:`zpk_data`)."""
+        """The factored form of a python-control SISO model (roots by :func:`~hoverlib.lti.zpk_data`)."""
         return cls(*zpk_data(sys))
 
     def tf(self) -> control.TransferFunction:
@@ -301,7 +302,7 @@ class ZPK:
         return float((self.gain * np.prod(-self.zeros) / den).real)
 
     def printed(self) -> Printed:
-        """The factors in the thesis's printed form (:class:`Printed`)."""
+        """The linear and quadratic factors (:class:`~hoverlib.lti.factors.Printed`), as the thesis writes models."""
         zr, zu = split_conjugates(self.zeros, what="zeros")
         pr, pu = split_conjugates(self.poles, what="poles")
 
@@ -317,7 +318,7 @@ class ZPK:
 def pole_error(model: object, true: object) -> float:
     """Largest relative pole error, ``max_i |p_i - p_i,true| / |p_i,true|``.
 
-    ``model`` and ``true`` are python-control models or :class:`ZPK`. Poles are matched one
+    ``model`` and ``true`` are python-control models or :class:`~hoverlib.lti.factors.ZPK`. Poles are matched one
     to one by minimum total distance (:func:`scipy.optimize.linear_sum_assignment`); a
     different pole count gives ``inf``.
     """

@@ -14,7 +14,7 @@ Root finding splits a root of multiplicity ``m`` by about ``eps**(1/m)`` relativ
 the real axis, two close real poles) has residues of size one over the
 separation that cancel in the response. Treating such roots as distinct loses
 digits; merging them into one repeated root changes the model. Neither is done
-here. Poles within :data:`CLUSTER_TOL` of each other (relative, single linkage)
+here. Poles within :data:`~hoverlib.lti.CLUSTER_TOL` of each other (relative, single linkage)
 form one **block**: the factor ``q(w) = prod(w - d_i)`` of their deviations
 ``d_i`` from the block's centre ``c`` (``w = s - c``) is kept exactly, and the
 block's share of ``Y(s)`` is
@@ -221,7 +221,8 @@ def expm_apply(M: np.ndarray, v: np.ndarray, t: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class PartialFractions:
-    """``Y(s) = direct + sum over blocks of P(s - c)/q(s - c)`` (Eqs D.15-D.24, see :class:`Block`).
+    """``Y(s) = direct + sum over blocks of P(s - c)/q(s - c)`` (Eqs D.15-D.24, see
+    :class:`~hoverlib.lti.fractions.Block`).
 
     Only one block of each complex-conjugate pair is stored (the one in the upper
     half-plane); its conjugate's terms are the complex conjugates.
@@ -277,7 +278,7 @@ class PartialFractions:
         return y
 
     def cosine_terms_only(self) -> PartialFractions:
-        """The expansion with the sine part of every simple complex pair dropped: Eq D.25 as printed."""
+        """The expansion with the sine part of every simple complex pair dropped: Eq D.25 as the thesis writes it."""
         blocks = tuple(
             replace(b, numerator=b.numerator.real + 0j) if (b.pair and b.multiplicity == 1) else b
             for b in self.blocks
@@ -363,7 +364,7 @@ def _block(c: complex, members: np.ndarray, pair: bool, z: np.ndarray, k: float,
 def partial_fractions_zpk(z: np.ndarray, p: np.ndarray, k: float) -> PartialFractions:
     """Partial fractions of ``k prod(s - z) / prod(s - p)`` (Eqs D.14-D.24), inputs already checked.
 
-    Simple poles: residues by Eq D.16 from the factors. Clusters (:func:`clusters`): blocks
+    Simple poles: residues by Eq D.16 from the factors. Clusters (:func:`~hoverlib.lti.fractions.clusters`): blocks
     (see the module docstring). Nothing is formed from expanded polynomials.
     """
     direct = float(k) if (z.size == p.size and k != 0) else 0.0

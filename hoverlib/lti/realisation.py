@@ -1,11 +1,11 @@
 """Realisations of a transfer function and their Runge-Kutta integration, Appendix D sections 1.1-1.2.
 
-* :func:`companion`: the realisation of Eq 3.3 / D.9 exactly as printed (the
-  *observable* canonical form), and :func:`from_companion` back to Eq D.1;
-* :func:`modal`: a real block-diagonal realisation of the partial fractions
+* :func:`~hoverlib.lti.companion`: the realisation of Eq 3.3 / D.9 exactly as the thesis writes it (the
+  *observable* canonical form), and :func:`~hoverlib.lti.from_companion` back to Eq D.1;
+* :func:`~hoverlib.lti.modal`: a real block-diagonal realisation of the partial fractions
   (:mod:`hoverlib.lti.fractions`), one block per pole, complex pair or cluster,
   as well conditioned as the poles are separated;
-* :func:`rk_states`: adaptive Runge-Kutta (DOP853) integration of a realisation
+* :func:`~hoverlib.lti.realisation.rk_states`: adaptive Runge-Kutta (DOP853) integration of a realisation
   driven by a sampled input held between samples (section D.1.2: "the integration
   step is automatically changed in size to ensure the desirable accuracy").
 
@@ -27,7 +27,7 @@ __all__ = ["companion", "from_companion", "modal", "modal_matrices", "matrices",
 
 
 def companion(sys: object) -> control.StateSpace:
-    """The companion realisation of Eq 3.3 / D.9, exactly as printed.
+    """The companion (observable canonical) realisation of a transfer function, Eq 3.3 / D.9 as the thesis writes it.
 
     For ``G(s) = d' + (beta_1 s^(n-1) + ... + beta_n) / (s^n + alpha_1 s^(n-1) + ... + alpha_n)``
     (Eq D.1)::
@@ -40,7 +40,7 @@ def companion(sys: object) -> control.StateSpace:
     (the state variables of Eq D.6: ``x_n = y``). This is the *observable*
     canonical form. It is exact algebra but numerically poor for models whose
     coefficients span many decades (Eq 7.1); the simulation routes of this
-    book use the modal form (:func:`modal`) instead.
+    book use the modal form (:func:`~hoverlib.lti.modal`) instead.
 
     Parameters
     ----------
@@ -69,7 +69,7 @@ def companion(sys: object) -> control.StateSpace:
 
 
 def from_companion(ss: control.StateSpace) -> control.TransferFunction:
-    """Inverse of :func:`companion`: read Eq D.1 back from a D.9 realisation.
+    """Inverse of :func:`~hoverlib.lti.companion`: read Eq D.1 back from a D.9 realisation.
 
     ``alpha_i = -A[n-i, n-1]``, ``beta_i = B[n-i]``, ``d' = D``. Raises
     ``ValueError`` if ``ss`` is not in the companion form of Eq D.9.
@@ -124,13 +124,14 @@ def modal_matrices(pf: PartialFractions) -> tuple[np.ndarray, np.ndarray, np.nda
 
 
 def modal(sys: object) -> control.StateSpace:
-    """Real modal realisation of ``sys``: one block per pole, complex pair or cluster (:func:`modal_matrices`).
+    """Real modal realisation of ``sys``: one block per pole, complex pair or cluster
+    (:func:`~hoverlib.lti.realisation.modal_matrices`).
 
     A real pole ``p`` gives ``x' = p x + r u``; a pair ``s +/- j w`` the block
     ``[[s, -w], [w, s]]``; a repeated pole or a cluster its companion block. The input
     vector holds the partial-fraction coefficients (Eqs D.16, D.19, D.23), so the
     realisation is as well conditioned as the poles are separated. Same transfer
-    function as ``sys`` (and as :func:`companion`).
+    function as ``sys`` (and as :func:`~hoverlib.lti.companion`).
     """
     from hoverlib.lti.factors import zpk_data
 

@@ -2,10 +2,10 @@
 
 Two references, each independent of every double-precision route of ``lti``:
 
-* :func:`extended_precision_response`: the inverse Laplace transform (Eqs D.16-D.17)
-  of a model given by its printed linear and quadratic factors (as Eqs 7.1-7.3 are
-  printed), in 80-bit ``numpy.longdouble``. Distinct poles only.
-* :func:`mp_response`: the exact response of a model given by its *expanded*
+* :func:`~hoverlib.lti.reference.extended_precision_response`: the inverse Laplace transform (Eqs D.16-D.17)
+  of a model given by its linear and quadratic factors (the form in which the thesis
+  writes Eqs 7.1-7.3), in 80-bit ``numpy.longdouble``. Distinct poles only.
+* :func:`~hoverlib.lti.reference.mp_response`: the exact response of a model given by its *expanded*
   coefficients (which may have repeated or clustered roots), by the matrix
   exponential of its companion realisation in :mod:`mpmath` at 32 significant
   digits. For an input held between samples (zero- or first-order hold), the
@@ -30,14 +30,14 @@ import numpy as np
 
 __all__ = ["extended_precision_response", "mp_response"]
 
-#: Working precision (significant decimal digits) of :func:`mp_response`.
+#: Working precision (significant decimal digits) of :func:`~hoverlib.lti.reference.mp_response`.
 MP_DIGITS = 32
-#: Fractional bits of the fixed-point state of :func:`mp_response`.
+#: Fractional bits of the fixed-point state of :func:`~hoverlib.lti.reference.mp_response`.
 FIX_BITS = 240
 
 
 def _roots_extended(factors: Sequence[Sequence[float]]) -> np.ndarray:
-    """Roots of printed monic linear/quadratic factors, in 80-bit extended precision."""
+    """Roots of monic linear/quadratic factors, in 80-bit extended precision."""
     out = []
     for f in factors:
         f = [np.longdouble(repr(float(c))) for c in f]
@@ -63,12 +63,12 @@ def extended_precision_response(
     t: object,
     input: str = "step",
 ) -> np.ndarray:
-    """Step or impulse response from printed factors, by ILT in 80-bit extended precision.
+    """Step or impulse response of a model given by its factors, by ILT in 80-bit extended precision.
 
-    Poles by the quadratic formula on the printed linear/quadratic factors, residues
+    Poles by the quadratic formula on the linear/quadratic factors, residues
     by Eq D.16 and the sum of Eq D.17, all in ``numpy.longdouble`` (64-bit mantissa,
     eps = 1.1e-19). Distinct poles and strictly proper models only; the gain is 1
-    (the product of the monic factors, as Eqs 7.1-7.3 print them).
+    (the product of the monic factors, as the thesis writes Eqs 7.1-7.3).
     """
     if input not in ("step", "impulse"):
         raise ValueError(f"input must be 'step' or 'impulse', got {input!r}")

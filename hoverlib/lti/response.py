@@ -1,4 +1,4 @@
-"""Time responses of linear models, the book's one simulator: the thesis's two routes and an exact sampled one.
+"""Time responses of linear models: step, impulse and sampled-input responses, exact, with a start state.
 
 Chapter 3 section 3.2.3 and Appendix D of the thesis produce the time response
 of an identified transfer function (Eq 3.1 / D.1) in two ways:
@@ -14,7 +14,7 @@ This module implements both (the machinery is in :mod:`hoverlib.lti.realisation`
 the *exact* discretisation of the model for an arbitrary sampled input under a
 zero-order hold (input constant between samples) or first-order hold (input
 linear between samples, as :func:`control.forced_response` assumes).
-:class:`SampledInput` is the checked-once fast path of that route which the
+:class:`~hoverlib.lti.SampledInput` is the checked-once fast path of that route which the
 identification cost functions call.
 
 Numerical form
@@ -33,11 +33,11 @@ this against :func:`hoverlib.lti.reference.mp_response` over generated cases).
 Conventions
 -----------
 Zero initial state; ``t[0]`` is the instant the input starts (for
-:func:`simulate`) and the step/impulse is applied at ``t = 0`` (for
-:func:`step` and :func:`impulse`). The step response at ``t = 0`` is the right
+:func:`~hoverlib.lti.simulate`) and the step/impulse is applied at ``t = 0`` (for
+:func:`~hoverlib.lti.step` and :func:`~hoverlib.lti.impulse`). The step response at ``t = 0`` is the right
 limit ``y(0+) = d'`` (as in python-control). The input hold is ``hold``
 (``"zoh"`` or ``"foh"``) everywhere; "relative error" everywhere is
-:func:`relative_error`: ``max|y - y_ref| / max|y_ref|``.
+:func:`~hoverlib.lti.relative_error`: ``max|y - y_ref| / max|y_ref|``.
 
 Unstable models (poles with positive real part) are simulated as they are:
 their response grows; if it overflows double precision a ``ValueError`` says so.
@@ -69,13 +69,14 @@ __all__ = [
     "relative_error",
 ]
 
-#: What to do with a non-uniform grid, in the message of :func:`simulate` (``"exact"`` needs uniform ``t``).
+#: What to do with a non-uniform grid, in the message of :func:`~hoverlib.lti.simulate` (``"exact"`` needs
+#: uniform ``t``).
 NONUNIFORM_HINT = (
     "resample the record onto a uniform grid, or use method='rk' (any spacing, the input held by `hold` "
     "between samples); method='ilt' also takes any spacing, but only for a constant input (a step)"
 )
 
-#: Methods of :func:`simulate`: the exact sampled response under the hold, the ILT (constant
+#: Methods of :func:`~hoverlib.lti.simulate`: the exact sampled response under the hold, the ILT (constant
 #: input) and Runge-Kutta.
 METHODS = ("exact", "ilt", "rk")
 
@@ -155,7 +156,7 @@ def step(
         Relative tolerance of the Runge-Kutta step control.
     realisation : {"modal", "companion"}
         State equations integrated by ``"rk"``: the modal form (default) or
-        the companion form of Eq D.9 as printed.
+        the companion form of Eq D.9.
 
     Returns
     -------
@@ -199,7 +200,7 @@ def impulse(
         Increasing times (s), ``t[0] >= 0``, any spacing.
     method : {"ilt", "rk"}
     rtol : float
-        Relative tolerance of ``"rk"``; tighter than :func:`step`'s because
+        Relative tolerance of ``"rk"``; tighter than :func:`~hoverlib.lti.step`'s because
         differentiating the state costs digits on fast poles.
     realisation : {"modal", "companion"}
         State equations integrated by ``"rk"``.
@@ -228,12 +229,12 @@ def simulate_zpk(
     z: object, p: object, k: float, t: object, u: object, hold: str = "zoh", *,
     method: str = "exact", rtol: float = 1e-12, realisation: str = "modal",
 ) -> np.ndarray:  # fmt: skip
-    """:func:`simulate` for a model given by zeros ``z``, poles ``p`` and gain ``k``.
+    """:func:`~hoverlib.lti.simulate` for a model given by zeros ``z``, poles ``p`` and gain ``k``.
 
     ``G(s) = k prod(s - z) / prod(s - p)``; complex zeros and poles must come in
     conjugate pairs. No polynomial is formed or factorised. For many models driven
-    by one record use :class:`SampledInput`; for one model and many records sampled
-    at the same ``dt``, build :func:`discretise_zpk` once.
+    by one record use :class:`~hoverlib.lti.SampledInput`; for one model and many records sampled
+    at the same ``dt``, build :func:`~hoverlib.lti.discretise_zpk` once.
 
     Examples
     --------
@@ -331,7 +332,7 @@ def free_response(sys: object, t: np.ndarray, x0: object) -> np.ndarray:
 
     The states are those of ``sys`` for a ``StateSpace`` and of ``control.ss(sys)``
     otherwise. Computed as the impulse response of ``(A, x0, C, 0)`` by its partial
-    fractions (:func:`impulse`), so exactly at any times.
+    fractions (:func:`~hoverlib.lti.impulse`), so exactly at any times.
 
     Raises
     ------

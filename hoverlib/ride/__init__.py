@@ -6,31 +6,33 @@ The thesis (§9.1) judges its controlled craft against three kinds of ride crite
 index of MIL-A-8892 and its ref. (82) (Eq 9.3, Table 9.2). The modules:
 
 Transfer chain, Eqs 9.1-9.2 (:mod:`hoverlib.ride.discomfort`)
-    :class:`TransferChain`, the product ``G = G_1 G_2 ... G_n`` and the response
+    :class:`~hoverlib.ride.TransferChain`, the product ``G = G_1 G_2 ... G_n`` and the response
     spectral density ``phi_q = |G|^2 S``.
 Ride discomfort index, Eq 9.3 (:mod:`hoverlib.ride.discomfort`)
-    :func:`ride_discomfort_index`, in the form the equation must have (the square root
-    outside the integral; errata ``errata-eq-9-3-form``).
+    :func:`~hoverlib.ride.ride_discomfort_index`, in the form the equation must have (the square root
+    outside the integral).
 ISO 2631 (1974), vertical ``a_z`` (:mod:`hoverlib.ride.iso2631_1974`)
-    :func:`iso2631_1974_fdp` (the fatigue-decreased proficiency boundary),
-    :func:`iso2631_1974_exposure_limit` (twice it), :func:`iso2631_1974_reduced_comfort`
-    (it divided by 3.15) and :func:`allowable_exposure_1974`, the exposure time a
-    one-third-octave spectrum allows. **Provenance:** the 1974 levels are the book's
+    :func:`~hoverlib.ride.iso2631_1974_fdp` (the fatigue-decreased proficiency boundary),
+    :func:`~hoverlib.ride.iso2631_1974_exposure_limit` (twice it), :func:`~hoverlib.ride.iso2631_1974_reduced_comfort`
+    (it divided by 3.15) and :func:`~hoverlib.ride.allowable_exposure_1974`, the exposure time a
+    one-third-octave spectrum allows. **Provenance:** the 1974 levels are a
     transcription of the standard's table, unverified except where their
     ``public_check`` column says a located public source agrees (see that module).
 ISO 2631-1:1997 (:mod:`hoverlib.ride.iso2631_1997`)
-    the frequency weightings from the standard's Annex A (:func:`wk`, :func:`wf`,
-    :func:`wd` and :func:`wk_tf`, :func:`wf_tf`, :func:`wd_tf`), :func:`weighted_rms`,
-    the vibration and motion sickness dose values (:func:`vdv`, :func:`vdv_gaussian`,
-    :func:`msdv`, :func:`msdv_stationary`), the motion sickness incidence
-    (:func:`motion_sickness_incidence`) and the comfort reactions of Annex C
-    (:func:`comfort_reactions`).
+    the frequency weightings from the standard's Annex A (:func:`~hoverlib.ride.wk`, :func:`~hoverlib.ride.wf`,
+    :func:`~hoverlib.ride.wd` and :func:`~hoverlib.ride.wk_tf`, :func:`~hoverlib.ride.wf_tf`,
+    :func:`~hoverlib.ride.wd_tf`), :func:`~hoverlib.ride.weighted_rms`,
+    the vibration and motion sickness dose values (:func:`~hoverlib.ride.vdv`, :func:`~hoverlib.ride.vdv_gaussian`,
+    :func:`~hoverlib.ride.msdv`, :func:`~hoverlib.ride.msdv_stationary`), the motion sickness incidence
+    (:func:`~hoverlib.ride.motion_sickness_incidence`) and the comfort reactions of Annex C
+    (:func:`~hoverlib.ride.comfort_reactions`).
 One-third octaves (:mod:`hoverlib.ride.third_octave`)
-    :func:`third_octave_bands` and the band rms of a record, :func:`third_octave_spectrum`.
+    :func:`~hoverlib.ride.third_octave_bands` and the band rms of a record,
+    :func:`~hoverlib.ride.third_octave_spectrum`.
 Model to full scale (:mod:`hoverlib.ride.froude_scaling`)
-    :class:`FroudeScaling`: time, frequency and acceleration factors of a Froude-scaled
+    :class:`~hoverlib.ride.FroudeScaling`: time, frequency and acceleration factors of a Froude-scaled
     model in an effective gravity field (the whirling-arm model hovers in the arm's
-    centrifugal field, §4.1.2); :func:`scale_frequency`.
+    centrifugal field, §4.1.2); :func:`~hoverlib.ride.scale_frequency`.
 
 Units: frequencies in Hz (``f_hz``) unless a name says rad/s; accelerations in m/s^2
 (rms where stated); durations in hours (``exposure_h``) or seconds (``duration_s``);

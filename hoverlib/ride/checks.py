@@ -29,7 +29,7 @@ def check_array(name: str, x: object) -> np.ndarray:
 
 
 def check_positive(name: str, x: object) -> np.ndarray:
-    """:func:`check_array`, every value above zero."""
+    """:func:`~hoverlib.ride.checks.check_array`, every value above zero."""
     a = check_array(name, x)
     if np.any(a <= 0):
         raise ValueError(f"{name} must be positive, got a minimum of {a.min():g}")

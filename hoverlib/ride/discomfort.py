@@ -1,7 +1,7 @@
 """The thesis's own spectral ride criteria (Ch. 9): the transfer chain (Eqs 9.1-9.2), the discomfort index (Eq 9.3).
 
-:class:`TransferChain` is the product ``G = G_1 G_2 ... G_n`` and the response
-spectral density ``phi_q = |G|^2 S`` (Eqs 9.1-9.2); :func:`ride_discomfort_index`
+:class:`~hoverlib.ride.TransferChain` is the product ``G = G_1 G_2 ... G_n`` and the response
+spectral density ``phi_q = |G|^2 S`` (Eqs 9.1-9.2); :func:`~hoverlib.ride.ride_discomfort_index`
 is Eq 9.3 in the form the equation must have (the square root outside the
 integral). Frequencies in Hz, spectral densities one-sided per Hz.
 """
@@ -34,12 +34,12 @@ def ride_discomfort_index(
     f_low: float = 0.1,
     f_t: float | None = None,
 ) -> float:
-    """Ride discomfort index of Eq 9.3, ``D_i = [integral_{f_low}^{f_t} |W|^2 |G|^2 phi_u df]^(1/2)``.
+    """Ride discomfort index: the weighted rms response to a sea, ``D_i = [integral |W|^2 |G|^2 phi_u df]^(1/2)``.
 
-    Eq 9.3 as printed puts the square root *inside* the integral and writes the
-    upper limit ``f`` for the truncation frequency ``f_t``; an rms index must be
-    the root of the integrated spectral density (errata ``errata-eq-9-3-form``).
-    This function evaluates the corrected form.
+    The integral runs from ``f_low`` to ``f_t`` (Eq 9.3). Eq 9.3 as the thesis writes it
+    puts the square root *inside* the integral and writes the upper limit ``f`` for the
+    truncation frequency ``f_t``; an rms index must be the root of the integrated
+    spectral density, which is what this function evaluates.
 
     Parameters
     ----------
@@ -104,7 +104,7 @@ def _freqresp(sys: control.TransferFunction, f_hz: np.ndarray) -> np.ndarray:
 
 @dataclass
 class TransferChain:
-    """The craft-to-passenger transfer chain of Eq 9.2, ``G = G_1 G_2 ... G_n``.
+    """A transfer chain, ``G`` the product of its blocks' transfer functions (Eq 9.2, craft to passenger).
 
     Parameters
     ----------

@@ -1,8 +1,8 @@
 """Model to full scale: Froude scaling in the whirling arm's effective gravity (§4.1.2), and of a transfer function.
 
-:class:`FroudeScaling` gives the time, frequency, acceleration and velocity factors of
+:class:`~hoverlib.ride.FroudeScaling` gives the time, frequency, acceleration and velocity factors of
 a Froude-scaled model in an effective gravity field (the whirling-arm model hovers in
-the arm's centrifugal field, §4.1.2); :func:`scale_frequency` moves a model-scale
+the arm's centrifugal field, §4.1.2); :func:`~hoverlib.ride.scale_frequency` moves a model-scale
 transfer function to full scale with its frequency factor.
 """
 
@@ -27,7 +27,7 @@ def scale_frequency(sys: control.TransferFunction, factor: float) -> control.Tra
     """``G(s / factor)``: the same transfer function with every frequency multiplied by ``factor``.
 
     A model-scale transfer function becomes full scale with the Froude
-    frequency factor (:attr:`FroudeScaling.frequency`); gain and damping
+    frequency factor (:attr:`~hoverlib.ride.FroudeScaling.frequency`); gain and damping
     ratios are unchanged.
 
     Raises
@@ -72,7 +72,7 @@ class FroudeScaling:
     The whirling-arm model hovers against the chamber wall, in the arm's
     centrifugal field ("the correct Froude number is maintained through the
     gravity field (centrifugal acceleration)", §4.1.2); the arm radius and
-    speed are not printed, so ``g_model`` is an assumption
+    speed are not given, so ``g_model`` is an assumption
     (:meth:`from_lift_balance`).
     """
 
@@ -127,7 +127,7 @@ class FroudeScaling:
         return math.sqrt(self.g_full / (self.scale * self.g_model))
 
     def table(self) -> pd.DataFrame:
-        """The factors as a page table (full scale / model)."""
+        """The factors as a table (full scale / model)."""
         return pd.DataFrame(
             {
                 "law": ["L", "t ∝ (L/g)^½", "f ∝ (g/L)^½", "a ∝ g", "V ∝ (gL)^½"],

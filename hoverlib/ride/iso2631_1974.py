@@ -2,19 +2,19 @@
 
 The thesis (§9.1, Table 9.1) judges its controlled craft against the *Not-to-Exceed*
 curves of ISO 2631 (1974, Fig 9.1). This module holds them as functions over arrays:
-:func:`iso2631_1974_fdp` (the fatigue-decreased proficiency boundary),
-:func:`iso2631_1974_exposure_limit` (twice it) and :func:`iso2631_1974_reduced_comfort`
-(it divided by 3.15), 1-80 Hz and 1 min - 24 h, and :func:`allowable_exposure_1974`,
+:func:`~hoverlib.ride.iso2631_1974_fdp` (the fatigue-decreased proficiency boundary),
+:func:`~hoverlib.ride.iso2631_1974_exposure_limit` (twice it) and :func:`~hoverlib.ride.iso2631_1974_reduced_comfort`
+(it divided by 3.15), 1-80 Hz and 1 min - 24 h, and :func:`~hoverlib.ride.allowable_exposure_1974`,
 the exposure time a measured one-third-octave spectrum
-(:func:`hoverlib.ride.third_octave.third_octave_spectrum`) allows.
+(:func:`hoverlib.ride.third_octave_spectrum`) allows.
 
 The curves are stored as their nine 4-8 Hz levels (``data/iso2631_1974_fdp_levels.csv``)
 and the shape the standard gives them (flat 4-8 Hz, rising as ``f**-0.5`` below 4 Hz
 and as ``f`` above 8 Hz). **Provenance:** no public copy of the 1974 standard's table
-could be found (``data/README.md`` lists the searches); the levels are the book's
+could be found (``data/README.md`` lists the searches); the levels are a
 transcription of the standard's table and are unverified, except where the
-``public_check`` column says a located public source agrees. The Chapter 9 page says so
-beside every result that uses them. Below 1 Hz the 1974 curves do not apply; the
+``public_check`` column says a located public source agrees; a result that uses them
+should say so. Below 1 Hz the 1974 curves do not apply; the
 standard that replaced them is :mod:`hoverlib.ride.iso2631_1997`.
 
 Units: frequencies in Hz (``f_hz``), accelerations in m/s^2 rms, exposures in hours
@@ -149,11 +149,11 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
     ``f**-0.5`` (3 dB per octave) below 4 Hz and as ``f`` (6 dB per octave)
     above 8 Hz. Its 4-8 Hz level is tabulated for the nine exposure times
     24 h, 16 h, 8 h, 4 h, 2.5 h, 1 h, 25 min, 16 min and 1 min
-    (:func:`load_iso2631_1974_levels`); **between tabulated exposure times the
+    (:func:`~hoverlib.ride.load_iso2631_1974_levels`); **between tabulated exposure times the
     level is interpolated log-log** (linear in ``log a`` against ``log T``), as
     the standard's curves are drawn on logarithmic axes.
 
-    The levels are the book's transcription of the 1974 table, not verified
+    The levels are a transcription of the 1974 table, not verified
     against a public copy except where ``public_check`` says so (see the
     module docstring).
 
@@ -173,7 +173,7 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
     ------
     ValueError
         For a frequency outside 1-80 Hz (the 1974 curves do not apply below
-        1 Hz; use :func:`hoverlib.ride.iso2631_1997.wf`), an exposure outside 1 min - 24 h, or NaN.
+        1 Hz; use :func:`hoverlib.ride.wf`), an exposure outside 1 min - 24 h, or NaN.
 
     Examples
     --------
@@ -194,7 +194,7 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
 def iso2631_1974_exposure_limit(f_hz: object, exposure_h: object) -> np.ndarray:
     """ISO 2631:1974 exposure limit: twice (+6 dB) the fatigue-decreased proficiency boundary (m/s^2 rms).
 
-    Same arguments, ranges and errors as :func:`iso2631_1974_fdp`.
+    Same arguments, ranges and errors as :func:`~hoverlib.ride.iso2631_1974_fdp`.
     """
     return EXPOSURE_LIMIT_FACTOR * iso2631_1974_fdp(f_hz, exposure_h)
 
@@ -202,7 +202,7 @@ def iso2631_1974_exposure_limit(f_hz: object, exposure_h: object) -> np.ndarray:
 def iso2631_1974_reduced_comfort(f_hz: object, exposure_h: object) -> np.ndarray:
     """ISO 2631:1974 reduced-comfort boundary: the fatigue-decreased proficiency boundary / 3.15 (-10 dB).
 
-    Same arguments, ranges and errors as :func:`iso2631_1974_fdp`.
+    Same arguments, ranges and errors as :func:`~hoverlib.ride.iso2631_1974_fdp`.
     """
     return iso2631_1974_fdp(f_hz, exposure_h) / REDUCED_COMFORT_DIVISOR
 
@@ -231,7 +231,7 @@ class AllowableExposure:
         Bands outside 1-80 Hz that the 1974 curves do not cover (never silently
         dropped: listed here).
     spectrum : ThirdOctaveSpectrum or None
-        The one-third-octave spectrum assessed, when :func:`assess_1974` computed it.
+        The one-third-octave spectrum assessed, when :func:`~hoverlib.ride.assess_1974` computed it.
     """
 
     hours: float
@@ -276,7 +276,7 @@ def allowable_exposure_1974(
 
     The 1974 standard assesses a one-third-octave spectrum band by band: the
     exposure allowed is set by the band that comes closest to its curve. For
-    each band the boundary (:func:`iso2631_1974_fdp` times the factor of
+    each band the boundary (:func:`~hoverlib.ride.iso2631_1974_fdp` times the factor of
     ``boundary``) is inverted for the exposure time by the same log-log
     interpolation between the tabulated times.
 
@@ -350,9 +350,9 @@ def assess_1974(
 ) -> AllowableExposure:
     """The ISO 2631:1974 assessment of a vertical vibration in one call: the exposure time it allows.
 
-    The one-third-octave band rms of the vibration (:func:`third_octave_from_psd` of a
-    power spectral density, or :func:`third_octave_spectrum` of a record), assessed band
-    by band against the boundary (:func:`allowable_exposure_1974`). The bands are those
+    The one-third-octave band rms of the vibration (:func:`~hoverlib.ride.third_octave_from_psd` of a
+    power spectral density, or :func:`~hoverlib.ride.third_octave_spectrum` of a record), assessed band
+    by band against the boundary (:func:`~hoverlib.ride.allowable_exposure_1974`). The bands are those
     whose centres lie in ``[f_min_hz, f_max_hz]``, by default the whole range of the
     1974 curves (1-80 Hz); the data must cover them (a record sampled fast enough, a
     density whose grid reaches the bands' edges), else the error says which bands to keep.
@@ -368,7 +368,7 @@ def assess_1974(
         The band centres assessed, inside 1-80 Hz.
     boundary : {"fdp", "exposure limit", "reduced comfort"}
     resolution : int
-        Frequency bins per band for a record (:func:`third_octave_spectrum`).
+        Frequency bins per band for a record (:func:`~hoverlib.ride.third_octave_spectrum`).
 
     Returns
     -------

@@ -4,17 +4,18 @@ The standard that replaced the 1974 curves of Fig 9.1 (:mod:`hoverlib.ride.iso26
 built from its own definitions:
 
 * the frequency weightings from its Annex A (band-limiting high- and low-pass,
-  acceleration-velocity transition, upward step): :class:`Weighting`, :func:`wk`,
-  :func:`wf`, :func:`wd` (magnitudes) and :func:`wk_tf`, :func:`wf_tf`, :func:`wd_tf`
+  acceleration-velocity transition, upward step): :class:`~hoverlib.ride.Weighting`, :func:`~hoverlib.ride.wk`,
+  :func:`~hoverlib.ride.wf`, :func:`~hoverlib.ride.wd` (magnitudes) and :func:`~hoverlib.ride.wk_tf`,
+  :func:`~hoverlib.ride.wf_tf`, :func:`~hoverlib.ride.wd_tf`
   (``control.TransferFunction`` in rad/s). The parameters are in
   ``data/iso2631_1997_weighting_parameters.csv`` and the standard's tabulated
   one-third-octave factors (its Table 3) in ``data/iso2631_1997_weighting_factors.csv``;
   ``tests/test_ride.py`` checks the one against the other;
-* the frequency-weighted rms ``a_w`` of a spectrum (§6.4.2, :func:`weighted_rms`);
-* the vibration dose value (§6.3.2, :func:`vdv`, :func:`vdv_gaussian`), the motion
-  sickness dose value (:func:`msdv`, :func:`msdv_stationary`) and the motion sickness
-  incidence of its Annex D (:func:`motion_sickness_incidence`);
-* the likely comfort reactions of its Annex C (:func:`comfort_reactions`,
+* the frequency-weighted rms ``a_w`` of a spectrum (§6.4.2, :func:`~hoverlib.ride.weighted_rms`);
+* the vibration dose value (§6.3.2, :func:`~hoverlib.ride.vdv`, :func:`~hoverlib.ride.vdv_gaussian`), the motion
+  sickness dose value (:func:`~hoverlib.ride.msdv`, :func:`~hoverlib.ride.msdv_stationary`) and the motion sickness
+  incidence of its Annex D (:func:`~hoverlib.ride.motion_sickness_incidence`);
+* the likely comfort reactions of its Annex C (:func:`~hoverlib.ride.comfort_reactions`,
   ``data/iso2631_1997_comfort.csv``).
 
 Units: frequencies in Hz (``f_hz``); accelerations in m/s^2 (rms where stated);
@@ -133,7 +134,7 @@ def load_iso2631_1997_factors(path: str | Path | None = None) -> pd.DataFrame:
     """The standard's tabulated one-third-octave weighting factors (x 1000) of W_k and W_f (Table 3).
 
     Columns ``weighting``, ``band`` (``f = 10**(band/10)`` Hz exactly),
-    ``f_hz`` (the nominal centre the table prints) and ``factor_x1000`` (as printed).
+    ``f_hz`` (the nominal centre of the standard's table) and ``factor_x1000`` (as the table gives it).
 
     Raises
     ------
@@ -170,7 +171,7 @@ class Weighting:
 
     ``w_i = 2 pi f_i``; an infinite ``f3`` drops the transition's numerator
     term, infinite ``f5, f6`` the whole step. Parameters from
-    ``data/iso2631_1997_weighting_parameters.csv`` (:func:`weighting`).
+    ``data/iso2631_1997_weighting_parameters.csv`` (:func:`~hoverlib.ride.weighting`).
     """
 
     name: str
@@ -268,7 +269,8 @@ def wf(f_hz: object) -> np.ndarray:
 
 
 def wk_tf() -> control.TransferFunction:
-    """W_k as a ``control.TransferFunction`` in rad/s: numerator degree 5, denominator 8 (:meth:`Weighting.tf`)."""
+    """W_k as a ``control.TransferFunction`` in rad/s: numerator degree 5, denominator 8
+    (:meth:`~hoverlib.ride.Weighting.tf`)."""
     return weighting("Wk").tf()
 
 

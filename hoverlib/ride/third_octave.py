@@ -1,10 +1,10 @@
 """One-third-octave band spectra of a record or of a spectral density (base-ten bands, IEC 61260, as ISO 2631 uses).
 
 The ISO 2631:1974 boundaries (:mod:`hoverlib.ride.iso2631_1974`) assess a spectrum band by
-band in one-third octaves: :func:`third_octave_bands` are the bands whose centres lie
-in a range, :func:`third_octave_spectrum` the band rms of a uniformly sampled record and
-:func:`third_octave_from_psd` those of a one-sided power spectral density
-(:class:`ThirdOctaveSpectrum`, which draws itself). Frequencies in Hz.
+band in one-third octaves: :func:`~hoverlib.ride.third_octave_bands` are the bands whose centres lie
+in a range, :func:`~hoverlib.ride.third_octave_spectrum` the band rms of a uniformly sampled record and
+:func:`~hoverlib.ride.third_octave_from_psd` those of a one-sided power spectral density
+(:class:`~hoverlib.ride.ThirdOctaveSpectrum`, which draws itself). Frequencies in Hz.
 """
 
 from __future__ import annotations
@@ -60,10 +60,10 @@ class ThirdOctaveSpectrum:
     Attributes
     ----------
     bands : DataFrame
-        :func:`third_octave_bands` plus ``rms`` (in the record's unit).
+        :func:`~hoverlib.ride.third_octave_bands` plus ``rms`` (in the record's unit).
     duration_s : float
         Averaging time of the rms (the record length); NaN for a spectrum computed from
-        a spectral density (:func:`third_octave_from_psd`), which is an expectation.
+        a spectral density (:func:`~hoverlib.ride.third_octave_from_psd`), which is an expectation.
     total_rms : float
         rms of the whole record (all frequencies), or of the spectral density over its grid.
     label : str
@@ -153,7 +153,7 @@ def third_octave_from_psd(
 
     The density is integrated over each band's edges by the trapezoidal rule on its
     grid, the band edges linearly interpolated (as
-    :func:`hoverlib.ride.iso2631_1997.weighted_rms` integrates). The grid should resolve
+    :func:`hoverlib.ride.weighted_rms` integrates). The grid should resolve
     each band (several frequencies per band): a coarser one is integrated as the
     straight lines between its points.
 
@@ -164,7 +164,7 @@ def third_octave_from_psd(
     psd : array_like
         One-sided power spectral density on ``f_hz`` (unit^2/Hz), non-negative.
     f_min_hz, f_max_hz : float
-        The bands whose centres lie in this range (:func:`third_octave_bands`); every band
+        The bands whose centres lie in this range (:func:`~hoverlib.ride.third_octave_bands`); every band
         must lie inside the grid.
     label : str
 

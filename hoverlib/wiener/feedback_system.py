@@ -7,10 +7,10 @@ and feeds back ``u = -C (g + M n)``, so that
 
     g = (1 - H) P D v - H M n,        u = -H D v - (H / P) M n,      H = C P / (1 + C P)
 
-(Eqs 8.4-8.9). :func:`loop` closes it around any controller (with an optional actuator
-before the plant, the lag of Fig 8.6) as one state model (:class:`Loop`), with its
+(Eqs 8.4-8.9). :func:`~hoverlib.wiener.loop` closes it around any controller (with an optional actuator
+before the plant, the lag of Fig 8.6) as one state model (:class:`~hoverlib.wiener.Loop`), with its
 poles, its mean squares ``g^2``, ``u^2`` (Eq G3) and the cost ``g^2 + lam u^2`` of
-Eq 8.2; :meth:`Loop.simulate` drives it with sampled white noise (:func:`hoverlib.wiener.noise.white_noise`).
+Eq 8.2; :meth:`~hoverlib.wiener.Loop.simulate` drives it with sampled white noise (:func:`hoverlib.wiener.white_noise`).
 
 The blocks are checked here for the designs too (:mod:`hoverlib.wiener`,
 :mod:`hoverlib.wiener.lqg`): ``P``, ``D`` and ``M`` are SISO continuous-time transfer
@@ -31,8 +31,8 @@ import scipy.linalg
 
 from hoverlib import lti
 from hoverlib.lti.factors import siso_polys
-from hoverlib.wiener.margins import Margins, margins
 from hoverlib.wiener.spectral_factorisation import AXIS_TOL, h2_norm2
+from hoverlib.wiener.stability import Margins, margins
 
 __all__ = [
     "Loop",
@@ -156,7 +156,7 @@ def ss_matrices(sys: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 
 @dataclass(frozen=True)
 class Loop:
-    """The loop of Fig 8.1 closed with a controller (:func:`loop`).
+    """The loop of Fig 8.1 closed with a controller (:func:`~hoverlib.wiener.loop`).
 
     The closed loop is one state model with inputs ``(v, n)`` (sea and measurement
     noise) and outputs ``g`` (rows ``Cg``, ``Dg``) and ``u`` (``Cu``, ``Du``).
@@ -189,7 +189,7 @@ class Loop:
 
     @property
     def margins(self) -> Margins:
-        """Gain and phase margins of the loop (:func:`hoverlib.wiener.margins.margins` of :attr:`loop_gain`)."""
+        """Gain and phase margins of the loop (:func:`hoverlib.wiener.margins` of :attr:`loop_gain`)."""
         if self.loop_gain is None:
             raise ValueError("this loop was built without its loop transfer function: close it with loop()")
         return margins(self.loop_gain)
@@ -225,9 +225,9 @@ class Loop:
     def sampled_g_var(self, dt: float) -> float:
         """Exact mean square of ``g`` at the samples of a zero-order-hold simulation with step ``dt``.
 
-        Both noises held constant over each step at ``N(0, 1/dt)`` (:func:`hoverlib.wiener.noise.white_noise`):
+        Both noises held constant over each step at ``N(0, 1/dt)`` (:func:`hoverlib.wiener.white_noise`):
         the discrete Lyapunov equation of the exact ZOH discretisation. It tends to
-        :attr:`g_var` (the Eq G3 integral) as ``dt -> 0``; the difference is the
+        ``g_var`` (the Eq G3 integral) as ``dt -> 0``; the difference is the
         discretisation of the white noise, not of the simulation, which is exact.
         """
         _positive_finite("dt", dt)
@@ -299,14 +299,14 @@ def loop(P: object, D: object, M: object, C: object, *, actuator: object | None 
 
     The disturbance enters at the plant input after the actuator; the measurement noise
     at the controller input. ``C = 0`` (a constant) gives the open loop. ``P``, ``D``
-    and ``M`` are validated as for :func:`optimal_h` (stable, proper; ``M`` may be a
+    and ``M`` are validated as for :func:`~hoverlib.wiener.optimal_h` (stable, proper; ``M`` may be a
     constant level); ``C`` and ``actuator`` may be any proper SISO systems.
 
     Returns
     -------
     Loop
         The closed-loop state model, its poles, stability, the mean squares ``g^2``, ``u^2``
-        and the loop transfer function with its gain and phase margins (:attr:`Loop.margins`).
+        and the loop transfer function with its gain and phase margins (:attr:`~hoverlib.wiener.Loop.margins`).
 
     Raises
     ------

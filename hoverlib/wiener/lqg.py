@@ -1,7 +1,7 @@
 """The LQG route of §8.0: Kalman filter plus state feedback for the cost of Eq 8.2 (the separation principle).
 
 The thesis names Kalman filtering with the separation principle as the other route to
-the optimum of Chapter 8 (§8.0). :func:`lqg_controller` builds it from ``control.lqe``
+the optimum of Chapter 8 (§8.0). :func:`~hoverlib.wiener.lqg_controller` builds it from ``control.lqe``
 (the Kalman filter of the plant, sea and noise states of Fig 8.1,
 :mod:`hoverlib.wiener.feedback_system`) and ``control.lqr`` (the state feedback for the same
 cost): the separation principle exactly as §8.0 describes it, with no dependency beyond
@@ -18,14 +18,15 @@ import control
 import numpy as np
 
 from hoverlib.wiener.feedback_system import Loop, check_lam, loop, noise_spectrum, plant_and_sea_polys, ss_matrices
-from hoverlib.wiener.margins import Margins
+from hoverlib.wiener.stability import Margins
 
 __all__ = ["LQGDesign", "lqg_design", "lqg_controller"]
 
 
 @dataclass(frozen=True)
 class LQGDesign:
-    """An LQG design (:func:`lqg_design`): the Kalman and state-feedback gains, the controller, the loop.
+    """An LQG design (:func:`~hoverlib.wiener.lqg_design`): the Kalman and state-feedback gains, the controller,
+    the loop.
 
     The plant, sea and noise filters stacked into one model ``x' = A x + B u + G (v, n)``,
     ``g = C_g x + d_P u``, ``y = C_y x + d_P u + H_w (v, n)``; the controller is
@@ -42,7 +43,7 @@ class LQGDesign:
         cross-covariance removed first).
     C : control.TransferFunction
         ``C(s) = K (sI - A + B K + L C_y - L d_P K)^-1 L``, in the sign of Fig 8.1
-        (``u = -C (g + M n)``); :func:`lqg_controller` returns it.
+        (``u = -C (g + M n)``); :func:`~hoverlib.wiener.lqg_controller` returns it.
     A, B, C_g, C_y : ndarray
         The stacked model (states of ``P``, then ``D``, then ``M``).
     controller_ss : control.StateSpace
@@ -84,17 +85,19 @@ class LQGDesign:
         return self.loop.margins
 
     def plot(self, axes=None):
-        """Bode plot of the loop transfer function with its margins (:meth:`Margins.plot`); returns the axes."""
+        """Bode plot of the loop transfer function with its margins (:meth:`~hoverlib.wiener.Margins.plot`);
+        returns the axes."""
         return self.margins.plot(axes)
 
 
 def lqg_controller(P: object, D: object, M: object, lam: float = 0.0) -> control.TransferFunction:
-    """The LQG controller ``C(s)`` for ``g^2 + lam u^2`` (:func:`lqg_design`, whose :attr:`~LQGDesign.C` it is).
+    """The LQG controller ``C(s)`` for ``g^2 + lam u^2`` (:func:`~hoverlib.wiener.lqg_design`, whose
+    :attr:`~hoverlib.wiener.LQGDesign.C` it is).
 
     Parameters
     ----------
     P, D, M, lam
-        As :func:`lqg_design`.
+        As :func:`~hoverlib.wiener.lqg_design`.
 
     Returns
     -------
@@ -125,7 +128,7 @@ def lqg_design(P: object, D: object, M: object, lam: float = 0.0, *, actuator: o
 
     actuator : control.TransferFunction, optional
         Not part of the design; placed between controller and plant in
-        :attr:`LQGDesign.loop` (poles, stability, margins).
+        :attr:`~hoverlib.wiener.LQGDesign.loop` (poles, stability, margins).
 
     Returns
     -------

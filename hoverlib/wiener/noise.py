@@ -2,22 +2,22 @@
 
 A spectral density written as a function of angular frequency ``w`` (rad/s) can be
 one-sided or two-sided, per rad/s or per hertz; the variance of the process it
-describes is ``c * integral_0^inf S(w) dw``, with ``c`` from :data:`CONVENTIONS`:
+describes is ``c * integral_0^inf S(w) dw``, with ``c`` from :data:`~hoverlib.sea.CONVENTIONS`:
 
-=====================  =============  ==============================================
-convention             ``c``          variance
-=====================  =============  ==============================================
+=====================  ==============  ==============================================
+convention             ``c``           variance
+=====================  ==============  ==============================================
 ``"one-sided Hz"``     ``1 / (2 pi)``  ``integral_0^inf S_f df``, ``S_f(f) = S(2 pi f)``
-``"one-sided rad/s"``  ``1``          ``integral_0^inf S dw``
-``"two-sided G3"``     ``1 / pi``     ``(1/2 pi) integral_-inf^inf S dw`` (Eq G3)
-``"two-sided rad/s"``  ``2``          ``integral_-inf^inf S dw``
-=====================  =============  ==============================================
+``"one-sided rad/s"``  ``1``           ``integral_0^inf S dw``
+``"two-sided G3"``     ``1 / pi``      ``(1/2 pi) integral_-inf^inf S dw`` (Eq G3)
+``"two-sided rad/s"``  ``2``           ``integral_-inf^inf S dw``
+=====================  ==============  ==============================================
 
 A filter ``D(s)`` driven by continuous white noise of two-sided intensity ``q``
 (``E[w(t) w(t + tau)] = q delta(tau)``) has an output of variance
 ``(q / 2 pi) integral_-inf^inf |D(jw)|^2 dw``, so its ``|D(jw)|^2`` is the output's
-spectrum in ``convention`` exactly when ``q = pi c`` (:func:`noise_intensity`).
-:func:`white_noise` draws the samples of that noise for a zero-order-hold simulation,
+spectrum in ``convention`` exactly when ``q = pi c`` (:func:`~hoverlib.wiener.noise_intensity`).
+:func:`~hoverlib.wiener.white_noise` draws the samples of that noise for a zero-order-hold simulation,
 so that a filter fitted to a spectrum in a convention, driven by the noise of the same
 convention, reproduces the spectrum's variance (and so its significant wave height).
 The default, ``"two-sided G3"`` (``q = 1``), is the unit white noise of Appendix G.
@@ -42,7 +42,7 @@ CONVENTIONS: dict[str, float] = {
 
 
 def check_convention(convention: object) -> str:
-    """``convention`` if it is a key of :data:`CONVENTIONS`; a ``ValueError`` listing them otherwise."""
+    """``convention`` if it is a key of :data:`~hoverlib.sea.CONVENTIONS`; a ``ValueError`` listing them otherwise."""
     if convention not in CONVENTIONS:
         raise ValueError(f"convention must be one of {list(CONVENTIONS)}, got {convention!r}")
     return str(convention)
@@ -68,7 +68,7 @@ def white_noise(rng: np.random.Generator, n: int, dt: float, *, convention: str 
 
     A continuous white noise of intensity ``q`` averaged over each interval ``dt`` has
     variance ``q / dt``, so the samples are ``N(0, q / dt)`` with ``q`` the
-    :func:`noise_intensity` of ``convention``: a filter ``D(s)`` driven by them has an
+    :func:`~hoverlib.wiener.noise_intensity` of ``convention``: a filter ``D(s)`` driven by them has an
     output whose spectrum in ``convention`` is ``|D(jw)|^2``. The default is unit
     two-sided density in the convention of Eq G3 (``(1/2 pi) integral``), ``N(0, 1/dt)``;
     pass the convention of the spectrum a filter was fitted to (a sea filter's is

@@ -5,41 +5,41 @@ The problem (§§8.1.1-8.1.2)
 The loop of Fig 8.1 (:mod:`hoverlib.wiener.feedback_system`): the sea disturbance ``D v``
 (``v`` unit white noise) enters at the input of the plant ``P`` (heave dynamics), the
 controller ``C`` sees the plant output ``g`` plus measurement noise ``M n`` and feeds
-back ``u = -C (g + M n)``, so that
+back ``u = -C (g + M n)``, so that::
 
     g = (1 - H) P D v - H M n,        u = -H D v - (H / P) M n,      H = C P / (1 + C P)
 
 (Eqs 8.4-8.9). A mean square is an H2 norm squared in the convention of Eq G3
-(:func:`h2_norm2`). The design minimises ``e^2 = g^2 + lam u^2`` (Eq 8.2):
+(:func:`~hoverlib.wiener.h2_norm2`). The design minimises ``e^2 = g^2 + lam u^2`` (Eq 8.2)::
 
     e^2 = (1/2 pi) integral |1 - H|^2 phi_p + |H|^2 phi_q dw,
     phi_p = |P D|^2 (Eq 8.11),   phi_q = |M|^2 + lam (|D|^2 + |M/P|^2)    (Eq 8.14 - psi's).
 
-Eq 8.12 as printed, ``|M|^2 + lam |D|^2 + |M/P|^2``, misplaces the bracket of the
+Eq 8.12 as the thesis writes it, ``|M|^2 + lam |D|^2 + |M/P|^2``, misplaces the bracket of the
 ``lam`` term (Eq 8.9 gives ``lam |H|^2 (|D|^2 + |M/P|^2)``; Eq 8.14 has it right).
 
 The realisable optimum (Appendix G)
 -----------------------------------
 Wiener's solution factors ``phi_r = phi_p + phi_q = psi(s) psi(-s)`` (Eqs G6-G7),
-``psi`` with all poles and zeros in the left half-plane (:func:`spectral_factor`), and
-takes the causal part ``[.]_+`` of ``phi_p / psi(-s)`` (:func:`causal_part`; both in
-:mod:`hoverlib.wiener.spectral_factorisation`):
+``psi`` with all poles and zeros in the left half-plane (:func:`~hoverlib.wiener.spectral_factor`), and
+takes the causal part ``[.]_+`` of ``phi_p / psi(-s)`` (:func:`~hoverlib.wiener.causal_part`; both in
+:mod:`hoverlib.wiener.spectral_factorisation`), computed by :func:`~hoverlib.wiener.optimal_h`::
 
-    H(s) = [ phi_p(s) / psi(-s) ]_+ / psi(s)                             (:func:`optimal_h`)
+    H(s) = [ phi_p(s) / psi(-s) ]_+ / psi(s)
 
-Eq G8 as printed, ``H = phi_p / (psi(s) psi(-s))``, drops the causal part: it is the
+Eq G8 as the thesis writes it, ``H = phi_p / (psi(s) psi(-s))``, drops the causal part: it is the
 *unrealisable* (two-sided) Wiener filter, whose poles include the mirror images of
-``psi``'s zeros, so it violates G5 (:func:`noncausal_h` evaluates it on the jw axis).
-The controller follows from Eq 8.5, ``C = H / (P (1 - H))`` (:func:`controller`), and
-:func:`design` gives ``H``, ``C`` and the costs at once.
+``psi``'s zeros, so it violates G5 (:func:`~hoverlib.wiener.noncausal_h` evaluates it on the jw axis).
+The controller follows from Eq 8.5, ``C = H / (P (1 - H))`` (:func:`~hoverlib.wiener.controller`), and
+:func:`~hoverlib.wiener.design` gives ``H``, ``C`` and the costs at once.
 
 The LQG alternative (§8.0)
 --------------------------
-:func:`lqg_controller` (:mod:`hoverlib.wiener.lqg`): Kalman filter plus state feedback, the
+:func:`~hoverlib.wiener.lqg_controller` (:mod:`hoverlib.wiener.lqg`): Kalman filter plus state feedback, the
 separation principle §8.0 names; for ``lam > 0`` the same optimum by another route.
 
-Conventions
------------
+Blocks and signs
+----------------
 ``P``, ``D`` and ``M`` are SISO continuous-time transfer functions (or state-space
 systems); ``M`` may also be a constant noise level ``m`` (then ``|M(jw)|^2 = m^2``:
 the thesis's ``|M|^2 = 0.001`` is ``m = sqrt(0.001)``). The controller's sign is the
@@ -69,8 +69,8 @@ from hoverlib.wiener.feedback_system import (
     realise,
     siso_num_den,
 )
-from hoverlib.wiener.margins import Margins
 from hoverlib.wiener.spectral_factorisation import h2_norm2, half_factor, mirror, poly_add, poly_mul
+from hoverlib.wiener.stability import Margins
 
 __all__ = ["optimal_h", "noncausal_h", "controller", "Design", "design", "thesis_controller"]
 
@@ -182,7 +182,7 @@ def optimal_h(P: object, D: object, M: object, lam: float = 0.0) -> control.Tran
 
 
 def noncausal_h(P: object, D: object, M: object, lam: float = 0.0) -> Callable[[np.ndarray], np.ndarray]:
-    """Eq G8 / the first Eq 8.13 as printed, ``H = phi_p / (psi psi~)``, as a function of ``w`` (rad/s).
+    """The unrealisable (two-sided) Wiener filter ``H = phi_p / (psi psi~)`` on the jw axis (Eq G8 / the first Eq 8.13).
 
     The unrealisable (two-sided) Wiener filter: real and between 0 and 1 on the jw
     axis, ``phi_p / (phi_p + phi_q)``. As a rational function of ``s`` its poles are
@@ -232,7 +232,8 @@ def controller(P: object, H: object) -> control.TransferFunction:
 
 @dataclass(frozen=True)
 class Design:
-    """A Wiener design (:func:`design`): the optimal closed loop ``H``, its controller ``C``, the costs, the loop.
+    """A Wiener design (:func:`~hoverlib.wiener.design`): the optimal closed loop ``H``, its controller ``C``, the
+    costs, the loop.
 
     ``g_var``, ``u_var`` are the mean squares of Eq G3 under the optimal ``H``
     (``u_var`` is ``inf`` when the optimum passes white measurement noise to ``u``,
@@ -241,9 +242,9 @@ class Design:
     relative degree 2 or more the optimum is not realisable by any proper
     controller).
 
-    The design carries its blocks, so its closed loop is at hand: :attr:`loop` is the
+    The design carries its blocks, so its closed loop is at hand: :attr:`~hoverlib.wiener.loop` is the
     loop of ``P``, ``D``, ``M`` closed by ``C`` (with the ``actuator`` between controller
-    and plant, if one was given to :func:`design`: the design itself assumes none),
+    and plant, if one was given to :func:`~hoverlib.wiener.design`: the design itself assumes none),
     with its poles, stability, mean squares and gain and phase margins
     (:attr:`poles`, :attr:`stable`, :attr:`margins`).
     """
@@ -261,7 +262,7 @@ class Design:
 
     @functools.cached_property
     def loop(self) -> Loop:
-        """The loop closed by :attr:`C` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
+        """The loop closed by ``C`` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
         if self.C is None:
             raise ValueError(f"the optimum at lam = {self.lam:g} has no proper controller C: there is no loop to close")
         if self.P is None:
@@ -270,21 +271,22 @@ class Design:
 
     @property
     def poles(self) -> np.ndarray:
-        """Poles of the closed loop (:attr:`loop`)."""
+        """Poles of the closed loop (:attr:`~hoverlib.wiener.loop`)."""
         return self.loop.poles
 
     @property
     def stable(self) -> bool:
-        """Whether the closed loop (:attr:`loop`) is internally stable."""
+        """Whether the closed loop (:attr:`~hoverlib.wiener.loop`) is internally stable."""
         return self.loop.stable
 
     @property
     def margins(self) -> Margins:
-        """Gain and phase margins of the loop ``C A P`` (:class:`~hoverlib.wiener.margins.Margins`)."""
+        """Gain and phase margins of the loop ``C A P`` (:class:`~hoverlib.wiener.Margins`)."""
         return self.loop.margins
 
     def plot(self, axes=None):
-        """Bode plot of the loop transfer function with its margins (:meth:`Margins.plot`); returns the axes."""
+        """Bode plot of the loop transfer function with its margins (:meth:`~hoverlib.wiener.Margins.plot`);
+        returns the axes."""
         return self.margins.plot(axes)
 
 
@@ -295,11 +297,12 @@ def _modal(sys: object) -> control.StateSpace:
 def design(P: object, D: object, M: object, lam: float = 0.0, *, actuator: object | None = None) -> Design:
     """The optimal (Wiener) feedback design for ``g^2 + lam u^2``: ``H``, the controller ``C``, costs and loop.
 
-    :func:`optimal_h` and :func:`controller` (Eqs 8.11-8.14). The mean squares come from
+    :func:`~hoverlib.wiener.optimal_h` and :func:`~hoverlib.wiener.controller` (Eqs 8.11-8.14). The mean squares
+    come from
     ``H`` directly: ``g = (1 - H) P D v - H M n`` and ``u = -H D v - (H / P) M n``
     (Eqs 8.4-8.9), each channel a series connection of modal realisations (no
     polynomial products). ``actuator`` (a proper SISO system, optional) is not part of
-    the optimisation; it sits between controller and plant in :attr:`Design.loop`, whose
+    the optimisation; it sits between controller and plant in :attr:`~hoverlib.wiener.Design.loop`, whose
     poles, stability and margins then show what it does to the design.
 
     Examples
@@ -335,7 +338,7 @@ def _proper(sys: control.TransferFunction) -> bool:
 
 
 def thesis_controller(gain: float, pole: float = 1.4) -> control.TransferFunction:
-    """The thesis's controller, Eq 8.17b: ``C(s) = K s^2 / (s + a)^4`` (``a = 1.4`` rad/s as printed).
+    """The thesis's controller, Eq 8.17b: ``C(s) = K s^2 / (s + a)^4`` (the thesis's ``a = 1.4`` rad/s).
 
     Raises
     ------

@@ -2,11 +2,11 @@
 
 Wiener's solution of Appendix G factors the spectral density of signal plus noise,
 ``phi_r = psi(s) psi(-s)`` (Eqs G6-G7), with ``psi`` stable and minimum phase
-(:func:`spectral_factor`), and takes the causal part ``[.]_+`` of a rational function,
-its part with the left-half-plane poles (:func:`causal_part`). White noise has unit
+(:func:`~hoverlib.wiener.spectral_factor`), and takes the causal part ``[.]_+`` of a rational function,
+its part with the left-half-plane poles (:func:`~hoverlib.wiener.causal_part`). White noise has unit
 two-sided spectral density in the convention of Eq G3, mean square =
 ``(1/2 pi) integral_-inf^inf phi(w) dw``; so a mean square is an H2 norm squared,
-``||G||_2^2``, computed exactly from a Lyapunov equation (:func:`h2_norm2`).
+``||G||_2^2``, computed exactly from a Lyapunov equation (:func:`~hoverlib.wiener.h2_norm2`).
 
 The Wiener design that uses them is :mod:`hoverlib.wiener`. Polynomials are
 coefficient arrays in descending powers of ``s``.

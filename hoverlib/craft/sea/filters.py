@@ -89,9 +89,9 @@ _GRID_PEAKS = 6.0
 
 
 def default_omega(h_w: float) -> np.ndarray:
-    """The default grid of :func:`fit_sea_filter`: 400 points, uniform on ``(0, 6 w_p]``.
+    """The default grid of :func:`~hoverlib.sea.fit_sea_filter`: 400 points, uniform on ``(0, 6 w_p]``.
 
-    ``w_p`` is :func:`peak_frequency`. At ``6 w_p`` Eq 8.15 has fallen to 0.05 % of
+    ``w_p`` is :func:`~hoverlib.sea.peak_frequency`. At ``6 w_p`` Eq 8.15 has fallen to 0.05 % of
     its peak; with the printed criterion (Eq 8.17a) the fitted coefficients no
     longer change (to four figures) once the range passes about 4 ``w_p``.
     """
@@ -192,7 +192,7 @@ def fit_error(
 
     ``sqrt(integral [S - |D|^2]^2 dw)`` (``criterion="power"``, as printed) or
     ``sqrt(integral [sqrt(S) - |D|]^2 dw)`` (``"amplitude"``), by the trapezoid
-    rule on ``omega`` (default :func:`default_omega`). Used to score Table 8.1's
+    rule on ``omega`` (default :func:`~hoverlib.sea.default_omega`). Used to score Table 8.1's
     printed coefficients on the same grid as a refit.
     """
     check_choice(form, FORMS, "form")
@@ -210,7 +210,8 @@ def fit_error(
 
 @dataclass(frozen=True)
 class SeaFilterFit:
-    """A fourth-order filter fitted to a sea spectrum, ``|D(jw)|^2 ~ S(w)`` (:func:`fit_sea_filter`, Eq 8.17a).
+    """A fourth-order filter fitted to a sea spectrum, ``|D(jw)|^2 ~ S(w)`` (:func:`~hoverlib.sea.fit_sea_filter`,
+    Eq 8.17a).
 
     Attributes
     ----------
@@ -227,7 +228,7 @@ class SeaFilterFit:
     sys : control.TransferFunction
         The fitted ``D(s)``.
     error : float
-        ``Delta S`` of the criterion on ``omega`` (:func:`fit_error`).
+        ``Delta S`` of the criterion on ``omega`` (:func:`~hoverlib.sea.fit_error`).
     relative_error : float
         ``error`` over the same norm of the target (``S`` or ``sqrt(S)``).
     condition : float
@@ -238,9 +239,9 @@ class SeaFilterFit:
         Start points tried and total residual evaluations (they depend on the
         platform's arithmetic; not a result).
     convention : str
-        The convention of the fitted spectrum (:data:`hoverlib.wiener.noise.CONVENTIONS`):
+        The convention of the fitted spectrum (:data:`hoverlib.sea.CONVENTIONS`):
         the one in which ``|D(jw)|^2`` is the sea's spectrum, and so the one of the white
-        noise that drives it (:meth:`waves`).
+        noise that drives it (:meth:`~hoverlib.sea.waves`).
     spectrum : ndarray or None
         The fitted spectrum on :attr:`omega` when it was given (None: Eq 8.15 at :attr:`h_w`).
     source : str
@@ -270,7 +271,8 @@ class SeaFilterFit:
         return significant_wave_height(self.sys, self.convention)
 
     def waves(self, rng: np.random.Generator, n: int, dt: float) -> np.ndarray:
-        """``n`` samples, every ``dt`` s, of the waves this filter makes: :func:`waves` in its :attr:`convention`."""
+        """``n`` samples, every ``dt`` s, of the waves this filter makes: :func:`~hoverlib.sea.waves` in its
+        :attr:`convention`."""
         return waves(self.sys, rng, n, dt, convention=self.convention)
 
     def magnitude(self, omega: object) -> np.ndarray:
@@ -324,7 +326,7 @@ def waves(
 
     ``D`` is driven by :func:`hoverlib.wiener.white_noise` of the same ``convention`` as
     the spectrum ``|D(jw)|^2`` it was fitted to (default ``"one-sided Hz"``, that of
-    Eq 8.15, of :func:`fit_sea_filter` and of Table 8.1's filters), held over each step
+    Eq 8.15, of :func:`~hoverlib.sea.fit_sea_filter` and of Table 8.1's filters), held over each step
     (:func:`hoverlib.lti.simulate`), so the record's variance is the spectrum's
     ``m0`` and ``4 x.std()`` tends to its significant wave height. The first samples
     carry the filter's start from rest: leave out a few of its time constants.
@@ -385,7 +387,7 @@ def fit_sea_filter(
 ) -> SeaFilterFit:
     """Fit a fourth-order filter ``D(s)`` whose ``|D(jw)|^2`` matches a sea spectrum (Eqs 8.16a-8.19).
 
-    White noise through ``D`` then makes the sea (:func:`waves`). The spectrum is the
+    White noise through ``D`` then makes the sea (:func:`~hoverlib.sea.waves`). The spectrum is the
     Pierson-Moskowitz one of a significant wave height ``h_w`` (Eq 8.15), or any
     ``spectrum`` (JONSWAP, a measured one) given as a function of ``w`` or as samples.
     The error minimised is Eq 8.17a, ``integral [S - |D|^2]^2 dw`` (or that of the
@@ -402,7 +404,7 @@ def fit_sea_filter(
     omega : array_like, optional
         Strictly increasing positive grid (rad/s) of the error integral; its
         ends are the range of the fit, which the thesis does not state. Default
-        :func:`default_omega` (400 points on ``(0, 6 w_p]``).
+        :func:`~hoverlib.sea.default_omega` (400 points on ``(0, 6 w_p]``).
     criterion : {"power", "amplitude"}
         ``"power"`` minimises Eq 8.17a as printed, ``integral [S - |D|^2]^2``;
         ``"amplitude"`` minimises ``integral [sqrt(S) - |D|]^2``.
@@ -418,14 +420,14 @@ def fit_sea_filter(
         is ``omega``). Without ``omega``, a callable is fitted on 400 points up to six
         times the frequency of its peak.
     convention : str
-        The convention (:data:`hoverlib.wiener.noise.CONVENTIONS`) of the spectrum, and so
+        The convention (:data:`hoverlib.sea.CONVENTIONS`) of the spectrum, and so
         of the fitted ``|D(jw)|^2``: default ``"one-sided Hz"``, Eq 8.15's. The fit keeps
-        it (:attr:`SeaFilterFit.convention`) for the white noise that drives the filter.
+        it (:attr:`~hoverlib.sea.SeaFilterFit.convention`) for the white noise that drives the filter.
 
     Returns
     -------
     SeaFilterFit
-        With ``.coefficients``, ``.sys``, ``.error`` (see :class:`SeaFilterFit`).
+        With ``.coefficients``, ``.sys``, ``.error`` (see :class:`~hoverlib.sea.SeaFilterFit`).
 
     Notes
     -----

@@ -102,7 +102,7 @@ def pierson_moskowitz(omega: object, h_w: float, *, convention: str = THESIS_CON
 
     The one-parameter Pierson-Moskowitz spectrum of wave elevation, ``S(w) = A / w^5
     exp(-B / w^4)``, ``B = 3.1094 / h_w^2``, written as a function of the angular
-    frequency ``w`` (rad/s). ``convention`` (:data:`CONVENTIONS`) says how the density is
+    frequency ``w`` (rad/s). ``convention`` (:data:`~hoverlib.sea.CONVENTIONS`) says how the density is
     normalised; the same sea (the variance ``m0 = (h_w / 4)^2`` to 0.1 %) is returned in
     each. The default is the thesis's Eq 8.15 exactly as printed, ``A = 4.894``: the
     density per hertz (``"one-sided Hz"``). ``"one-sided rad/s"`` is the textbook form,
@@ -117,7 +117,7 @@ def pierson_moskowitz(omega: object, h_w: float, *, convention: str = THESIS_CON
     h_w : float
         Significant wave height, m (positive).
     convention : str
-        A key of :data:`CONVENTIONS`; default ``"one-sided Hz"``, the thesis's.
+        A key of :data:`~hoverlib.sea.CONVENTIONS`; default ``"one-sided Hz"``, the thesis's.
 
     Returns
     -------
@@ -150,7 +150,7 @@ def peak_frequency(h_w: float) -> float:
 
 
 def spectral_variance(h_w: float, convention: str = "one-sided Hz") -> float:
-    """Variance ``m0`` (m^2) of the sea of Eq 8.15 in ``convention`` (:data:`CONVENTIONS`).
+    """Variance ``m0`` (m^2) of the sea of Eq 8.15 in ``convention`` (:data:`~hoverlib.sea.CONVENTIONS`).
 
     ``integral_0^inf A w^-5 exp(-B w^-4) dw = A / (4 B)``, times the convention's
     factor. ``4 sqrt(m0)`` is the significant wave height the spectrum implies:
@@ -172,11 +172,11 @@ def significant_wave_height(
     spectrum : callable or control.TransferFunction
         Either a function of ``w`` (rad/s, positive array) returning the spectral
         density (for example ``lambda w: pierson_moskowitz(w, 2.0)``), or a sea
-        filter ``D(s)`` (:func:`sea_filter`), whose ``|D(jw)|^2`` is the
+        filter ``D(s)`` (:func:`~hoverlib.sea.sea_filter`), whose ``|D(jw)|^2`` is the
         spectrum of the white noise it shapes (Eq 8.16a); its integral is then
         exact, ``pi ||D||_2^2`` from the controllability Gramian.
     convention : str
-        How the density is normalised (:data:`CONVENTIONS`): the default,
+        How the density is normalised (:data:`~hoverlib.sea.CONVENTIONS`): the default,
         ``"one-sided Hz"``, is the one in which Eq 8.15's ``h_w`` is the
         significant height; ``"two-sided G3"`` is the ``(1/2 pi)`` two-sided
         convention of Eq G3, which a simulation driven by unit white noise
@@ -185,7 +185,7 @@ def significant_wave_height(
     Returns
     -------
     float
-        ``4 sqrt(c integral_0^inf S(w) dw)``, ``c`` from :data:`CONVENTIONS`.
+        ``4 sqrt(c integral_0^inf S(w) dw)``, ``c`` from :data:`~hoverlib.sea.CONVENTIONS`.
 
     Raises
     ------
@@ -233,8 +233,8 @@ def beaufort_table() -> pd.DataFrame:
     """Table 8.1's Beaufort numbers and wave heights, with the PM peak frequency and implied heights.
 
     Columns: ``beaufort``, ``wave_height_m`` (as printed), ``peak_rad_s``
-    (:func:`peak_frequency`), and ``H_s`` of Eq 8.15 in each convention of
-    :data:`CONVENTIONS` (``H_s one-sided Hz`` etc., m).
+    (:func:`~hoverlib.sea.peak_frequency`), and ``H_s`` of Eq 8.15 in each convention of
+    :data:`~hoverlib.sea.CONVENTIONS` (``H_s one-sided Hz`` etc., m).
     """
     t = data.load_table_8_1()[["beaufort", "wave_height_m"]].copy()
     t["peak_rad_s"] = [peak_frequency(h) for h in t["wave_height_m"]]

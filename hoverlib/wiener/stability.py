@@ -1,10 +1,10 @@
 """Gain and phase margins of a feedback loop, from its loop transfer function (python-control).
 
 For negative feedback around the loop transfer function ``L(s)`` (``u = -C y``, so
-``L = C A P`` with an actuator ``A``), :func:`margins` reads the margins of
+``L = C A P`` with an actuator ``A``), :func:`~hoverlib.wiener.margins` reads the margins of
 :func:`control.stability_margins`: how much gain (a factor) or phase lag (degrees)
 the loop can take before its closed loop reaches the stability boundary, at the
-frequencies where they are measured. :class:`Margins` draws the Bode plot of
+frequencies where they are measured. :class:`~hoverlib.wiener.Margins` draws the Bode plot of
 ``L`` with them marked.
 """
 
@@ -21,7 +21,7 @@ __all__ = ["Margins", "margins"]
 
 @dataclass(frozen=True)
 class Margins:
-    """The gain and phase margins of a loop transfer function ``L(s)`` (:func:`margins`).
+    """The gain and phase margins of a loop transfer function ``L(s)`` (:func:`~hoverlib.wiener.margins`).
 
     Attributes
     ----------
