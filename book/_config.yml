@@ -67,6 +67,12 @@ sphinx:
       - sphinx-mathjax-offline
       - sphinxcontrib.bibtex
       - hoverbook
+      # the API reference of the general layers (api_reference.md), from their numpydoc docstrings; these go in
+      # this list, not in `sphinx: extra_extensions`: jupyter-book resets the list to its defaults when that key
+      # is set, and `config: extensions` above replaces it whole
+      - sphinx.ext.autodoc
+      - sphinx.ext.autosummary
+      - sphinx.ext.napoleon
     html_show_copyright: false
     # citations read "(Pierson and Moskowitz, 1964)"
     bibtex_reference_style: author_year
@@ -82,6 +88,23 @@ sphinx:
     nb_execution_show_tb: true
     nb_execution_raise_on_error: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # the API reference: signatures without type hints (the docstrings give the types), members in source order,
+    # numpydoc sections by napoleon, no stub pages (autosummary tables link to the objects on the page)
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    autodoc_default_options:
+      exclude-members: "__init__, __call__, __iter__, __post_init__, __str__, __repr__"
+    autosummary_generate: false
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: false
+    # offline build: numpy, scipy, python-control, pandas, matplotlib and the plain-word types of numpydoc
+    # ("array_like", "float") have no inventory to link to; a reference into hoverlib must resolve
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|np|scipy|control|pandas|pd|matplotlib|mpmath|sympy)(\\..*)?"]
+      - ["py:class", "(?!hoverlib\\.).*"]
     html_theme_options:
       use_download_button: true
       use_fullscreen_button: false

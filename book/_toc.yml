@@ -1,6 +1,6 @@
 # Mirrors the thesis: front matter, Chapters 1-10 (numbered: 1 numbers the chapter
 # pages only, so the thesis's own section numbers in the headings stand alone),
-# Appendices A-G, then the book's own apparatus.
+# Appendices A-G, then how to use hoverlib on another problem, then the book's own apparatus.
 format: jb-book
 root: intro
 parts:
@@ -27,6 +27,11 @@ parts:
       - file: appE_powell
       - file: appF_modified_heave
       - file: appG_wiener
+  - caption: Using hoverlib
+    numbered: false
+    chapters:
+      - file: user_guide
+      - file: api_reference
   - caption: Apparatus
     numbered: false
     chapters:
