@@ -24,8 +24,8 @@ from the Jacobian at the optimum.
 
 from hoverlib.ident.chain import ChainFitResult, fit_chain
 from hoverlib.ident.costs import cost, multi_trace_cost
-from hoverlib.ident.fit import FitResult, UnstableDataWarning, fit_tf
-from hoverlib.ident.problem import METHODS
+from hoverlib.ident.fit import FitResult, fit_tf
+from hoverlib.ident.problem import METHODS, UnstableDataWarning
 from hoverlib.ident.summary import FitSummary
 from hoverlib.ident.uncertainty import Estimate, delta_method
 

@@ -10,7 +10,6 @@ and returns the same fields, with the block models and their covariance.
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -21,9 +20,16 @@ import numpy as np
 from hoverlib import lti
 from hoverlib.ident.costs import check_trace_weights
 from hoverlib.ident.experiment import Experiment
-from hoverlib.ident.fit import UnstableDataWarning
 from hoverlib.ident.parametrisation import Parametrisation, check_orders
-from hoverlib.ident.problem import Trace, check_data, check_method, check_samples, minimise, resolve_holds
+from hoverlib.ident.problem import (
+    Trace,
+    check_data,
+    check_method,
+    check_samples,
+    flag_stability_bound,
+    minimise,
+    resolve_holds,
+)
 from hoverlib.ident.start_estimate import stabilise, start_estimate
 from hoverlib.ident.summary import FitSummary, model_quantities, summarise
 from hoverlib.ident.uncertainty import Estimate, covariance, cramer_rao_cov, delta_method
@@ -382,15 +388,7 @@ def fit_chain(
         n = pars[b].size
         bound += [f"block {b}: {m}" for m in pars[b].at_stability_bound(fit["x"][i : i + n], duration)]
         i += n
-    if bound:
-        warnings.warn(
-            f"the fit ends at the stability bound of its parametrisation: {'; '.join(bound)}. The data may come "
-            "from a marginally stable or unstable block, which the stable model cannot represent",
-            UnstableDataWarning,
-            stacklevel=2,
-        )
-        fit["success"] = False
-        fit["message"] = "at the stability bound: " + "; ".join(bound) + "; " + fit["message"]
+    flag_stability_bound(fit, bound, "block")
     cov, sd = covariance(predict, traces, fit["x"])
     zpks = [ZPK(*m) for m in model_at(fit["x"])]
     blocks = [zp.tf() if b not in known else blocks[b] for b, zp in enumerate(zpks)]

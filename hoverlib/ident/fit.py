@@ -50,17 +50,22 @@ import numpy as np
 from hoverlib.ident.costs import check_trace_weights
 from hoverlib.ident.experiment import Experiment
 from hoverlib.ident.parametrisation import Parametrisation, check_orders
-from hoverlib.ident.problem import Trace, check_data, check_method, check_samples, minimise, resolve_holds
+from hoverlib.ident.problem import (
+    Trace,
+    UnstableDataWarning,
+    check_data,
+    check_method,
+    check_samples,
+    flag_stability_bound,
+    minimise,
+    resolve_holds,
+)
 from hoverlib.ident.start_estimate import srivc, stabilise
 from hoverlib.ident.summary import FitSummary, model_quantities, summarise
 from hoverlib.ident.uncertainty import Estimate, covariance, cramer_rao_cov, delta_method
 from hoverlib.lti.factors import ZPK
 
-__all__ = ["UnstableDataWarning", "FitResult", "fit_tf"]
-
-
-class UnstableDataWarning(UserWarning):
-    """The data look like the response of an unstable plant; the fit is flagged ``success=False``."""
+__all__ = ["FitResult", "fit_tf"]
 
 
 def _free_basis(poles: list[complex], t: np.ndarray) -> np.ndarray:
@@ -449,16 +454,7 @@ def fit_tf(
         )
         fit["success"] = False
         fit["message"] = "unstable: " + fit["message"]
-    bound = par.at_stability_bound(fit["x"], min(e.t[-1] - e.t[0] for e in exps))
-    if bound:
-        warnings.warn(
-            f"the fit ends at the stability bound of its parametrisation: {'; '.join(bound)}. The data may come "
-            "from a marginally stable or unstable plant, which the stable model cannot represent",
-            UnstableDataWarning,
-            stacklevel=2,
-        )
-        fit["success"] = False
-        fit["message"] = "at the stability bound: " + "; ".join(bound) + "; " + fit["message"]
+    flag_stability_bound(fit, par.at_stability_bound(fit["x"], min(e.t[-1] - e.t[0] for e in exps)))
     res = FitResult(sys=par.to_tf(fit["x"]), cov=cov, noise_sd=sd, start=start, parametrisation=par,
                     experiments=exps, hold=holds, initial_state=initial_state, **fit)  # fmt: skip
     res._predict = predict

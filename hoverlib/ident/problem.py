@@ -6,6 +6,7 @@ one of the searches (:data:`~hoverlib.ident.METHODS`) on a residual vector.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from typing import Any
 
@@ -17,7 +18,40 @@ from hoverlib.ident.experiment import Experiment
 from hoverlib.ident.parametrisation import KINDS
 from hoverlib.ident.search import minimize_dfp, minimize_powell_thesis
 
-__all__ = ["METHODS", "Trace", "check_data", "check_method", "check_samples", "minimise", "resolve_holds"]
+__all__ = [
+    "METHODS",
+    "UnstableDataWarning",
+    "flag_stability_bound",
+    "Trace",
+    "check_data",
+    "check_method",
+    "check_samples",
+    "minimise",
+    "resolve_holds",
+]
+
+class UnstableDataWarning(UserWarning):
+    """The data look like the response of an unstable plant; the fit is flagged ``success=False``."""
+
+
+def flag_stability_bound(fit: dict[str, Any], bound: Sequence[str], what: str = "plant") -> None:
+    """Warn and mark ``fit`` (the fields of :func:`minimise`) failed when its parameters sit at the stability bound.
+
+    ``bound`` are the messages of
+    :meth:`~hoverlib.ident.parametrisation.Parametrisation.at_stability_bound`, which name the
+    parameters; nothing happens when it is empty.
+    """
+    if not bound:
+        return
+    warnings.warn(
+        f"the fit ends at the stability bound of its parametrisation: {'; '.join(bound)}. The data may come "
+        f"from a marginally stable or unstable {what}, which the stable model cannot represent",
+        UnstableDataWarning,
+        stacklevel=3,
+    )
+    fit["success"] = False
+    fit["message"] = "at the stability bound: " + "; ".join(bound) + "; " + fit["message"]
+
 
 #: The searches of :func:`~hoverlib.ident.fit_tf` and :func:`~hoverlib.ident.fit_chain` (the optimiser is ``method``).
 METHODS = ("powell", "dfp", "least_squares", "powell_thesis")

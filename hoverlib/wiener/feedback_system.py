@@ -22,6 +22,7 @@ noise level ``m`` (then ``|M(jw)|^2 = m^2``: the thesis's ``|M|^2 = 0.001`` is
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -37,6 +38,7 @@ from hoverlib.wiener.stability import Margins, margins
 __all__ = [
     "Loop",
     "loop",
+    "ClosedLoopResult",
 ]
 
 
@@ -377,3 +379,42 @@ def _as_ss(sys: object) -> control.StateSpace:
     if isinstance(sys, control.LTI):
         return realise(sys)
     return control.ss(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), [[float(sys)]])
+
+
+class ClosedLoopResult:
+    """What a design knows of its closed loop: the loop of its blocks ``P``, ``D``, ``M`` closed by its ``C``.
+
+    For a result (a dataclass) with the attributes ``P``, ``D``, ``M``, ``C`` and
+    ``actuator``: :attr:`loop` (:func:`loop`, the actuator between controller and plant),
+    its :attr:`poles`, :attr:`stable`, :attr:`margins`, and :meth:`plot`, the Bode plot of
+    the loop transfer function with its margins.
+    """
+
+    @functools.cached_property
+    def loop(self) -> Loop:
+        """The loop closed by ``C`` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
+        if self.C is None:  # type: ignore[attr-defined]
+            raise ValueError(f"the optimum at lam = {self.lam:g} has no proper controller C: there is no loop "  # type: ignore[attr-defined]
+                             "to close")  # fmt: skip
+        if self.P is None:  # type: ignore[attr-defined]
+            raise ValueError("this result was made without its blocks P, D, M: build it with design() or lqg_design()")
+        return loop(self.P, self.D, self.M, self.C, actuator=self.actuator)  # type: ignore[attr-defined]
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Poles of the closed loop (:attr:`loop`)."""
+        return self.loop.poles
+
+    @property
+    def stable(self) -> bool:
+        """Whether the closed loop (:attr:`loop`) is internally stable."""
+        return self.loop.stable
+
+    @property
+    def margins(self) -> Margins:
+        """Gain and phase margins of the loop ``C A P`` (:class:`~hoverlib.wiener.Margins`)."""
+        return self.loop.margins
+
+    def plot(self, axes=None):
+        """Bode plot of the loop transfer function with its margins (:meth:`~hoverlib.wiener.Margins.plot`)."""
+        return self.margins.plot(axes)

@@ -11,20 +11,24 @@ optimum as :func:`hoverlib.wiener.optimal_h` by a different route, a check of bo
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass, field
 
 import control
 import numpy as np
 
-from hoverlib.wiener.feedback_system import Loop, check_lam, loop, noise_spectrum, plant_and_sea_polys, ss_matrices
-from hoverlib.wiener.stability import Margins
+from hoverlib.wiener.feedback_system import (
+    ClosedLoopResult,
+    check_lam,
+    noise_spectrum,
+    plant_and_sea_polys,
+    ss_matrices,
+)
 
 __all__ = ["LQGDesign", "lqg_design", "lqg_controller"]
 
 
 @dataclass(frozen=True)
-class LQGDesign:
+class LQGDesign(ClosedLoopResult):
     """An LQG design (:func:`~hoverlib.wiener.lqg_design`): the Kalman and state-feedback gains, the controller,
     the loop.
 
@@ -63,31 +67,6 @@ class LQGDesign:
     D: object = field(default=None, repr=False, compare=False)
     M: object = field(default=None, repr=False, compare=False)
     actuator: object = field(default=None, repr=False, compare=False)
-
-    @functools.cached_property
-    def loop(self) -> Loop:
-        """The loop closed by :attr:`C` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
-        return loop(self.P, self.D, self.M, self.C, actuator=self.actuator)
-
-    @property
-    def poles(self) -> np.ndarray:
-        """Poles of the closed loop."""
-        return self.loop.poles
-
-    @property
-    def stable(self) -> bool:
-        """Whether the closed loop is internally stable."""
-        return self.loop.stable
-
-    @property
-    def margins(self) -> Margins:
-        """Gain and phase margins of the loop ``C A P``."""
-        return self.loop.margins
-
-    def plot(self, axes=None):
-        """Bode plot of the loop transfer function with its margins (:meth:`~hoverlib.wiener.Margins.plot`);
-        returns the axes."""
-        return self.margins.plot(axes)
 
 
 def lqg_controller(P: object, D: object, M: object, lam: float = 0.0) -> control.TransferFunction:

@@ -49,7 +49,6 @@ thesis's negative feedback, ``u = -C (g + M n)``.
 
 from __future__ import annotations
 
-import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -60,9 +59,8 @@ import scipy.linalg
 import scipy.signal
 
 from hoverlib.wiener.feedback_system import (
-    Loop,
+    ClosedLoopResult,
     check_lam,
-    loop,
     noise_block,
     noise_spectrum,
     plant_and_sea_polys,
@@ -70,7 +68,6 @@ from hoverlib.wiener.feedback_system import (
     siso_num_den,
 )
 from hoverlib.wiener.spectral_factorisation import h2_norm2, half_factor, mirror, poly_add, poly_mul
-from hoverlib.wiener.stability import Margins
 
 __all__ = ["optimal_h", "noncausal_h", "controller", "Design", "design", "thesis_controller"]
 
@@ -231,7 +228,7 @@ def controller(P: object, H: object) -> control.TransferFunction:
 
 
 @dataclass(frozen=True)
-class Design:
+class Design(ClosedLoopResult):
     """A Wiener design (:func:`~hoverlib.wiener.design`): the optimal closed loop ``H``, its controller ``C``, the
     costs, the loop.
 
@@ -259,35 +256,6 @@ class Design:
     D: object = field(default=None, repr=False, compare=False)
     M: object = field(default=None, repr=False, compare=False)
     actuator: object = field(default=None, repr=False, compare=False)
-
-    @functools.cached_property
-    def loop(self) -> Loop:
-        """The loop closed by ``C`` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
-        if self.C is None:
-            raise ValueError(f"the optimum at lam = {self.lam:g} has no proper controller C: there is no loop to close")
-        if self.P is None:
-            raise ValueError("this Design was made without its blocks; build it with wiener.design(P, D, M, lam)")
-        return loop(self.P, self.D, self.M, self.C, actuator=self.actuator)
-
-    @property
-    def poles(self) -> np.ndarray:
-        """Poles of the closed loop (:attr:`~hoverlib.wiener.loop`)."""
-        return self.loop.poles
-
-    @property
-    def stable(self) -> bool:
-        """Whether the closed loop (:attr:`~hoverlib.wiener.loop`) is internally stable."""
-        return self.loop.stable
-
-    @property
-    def margins(self) -> Margins:
-        """Gain and phase margins of the loop ``C A P`` (:class:`~hoverlib.wiener.Margins`)."""
-        return self.loop.margins
-
-    def plot(self, axes=None):
-        """Bode plot of the loop transfer function with its margins (:meth:`~hoverlib.wiener.Margins.plot`);
-        returns the axes."""
-        return self.margins.plot(axes)
 
 
 def _modal(sys: object) -> control.StateSpace:
