@@ -388,7 +388,7 @@ def fit_chain(
         n = pars[b].size
         bound += [f"block {b}: {m}" for m in pars[b].at_stability_bound(fit["x"][i : i + n], duration)]
         i += n
-    flag_stability_bound(fit, bound, "block")
+    flag_stability_bound(fit, bound)
     cov, sd = covariance(predict, traces, fit["x"])
     zpks = [ZPK(*m) for m in model_at(fit["x"])]
     blocks = [zp.tf() if b not in known else blocks[b] for b, zp in enumerate(zpks)]

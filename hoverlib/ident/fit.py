@@ -411,6 +411,12 @@ def fit_tf(
         growing more than tenfold over the record); ``success`` is then False. Only
         checked with ``x0=None``.
 
+    A fit whose stability-constrained parameter ends at its bound (a real pole at the
+    origin, a pair's damping ratio at zero: the data are best matched by a marginally
+    stable or unstable model, which the stable parametrisation cannot reach) has
+    ``success`` False and a ``message`` that names the parameter
+    (:meth:`~hoverlib.ident.parametrisation.Parametrisation.at_stability_bound`); no warning.
+
     Examples
     --------
     >>> import control, numpy as np

@@ -6,7 +6,6 @@ one of the searches (:data:`~hoverlib.ident.METHODS`) on a residual vector.
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Sequence
 from typing import Any
 
@@ -34,23 +33,22 @@ class UnstableDataWarning(UserWarning):
     """The data look like the response of an unstable plant; the fit is flagged ``success=False``."""
 
 
-def flag_stability_bound(fit: dict[str, Any], bound: Sequence[str], what: str = "plant") -> None:
-    """Warn and mark ``fit`` (the fields of :func:`minimise`) failed when its parameters sit at the stability bound.
+def flag_stability_bound(fit: dict[str, Any], bound: Sequence[str]) -> None:
+    """Mark ``fit`` (the fields of :func:`minimise`) failed when its parameters sit at the stability bound.
 
     ``bound`` are the messages of
     :meth:`~hoverlib.ident.parametrisation.Parametrisation.at_stability_bound`, which name the
-    parameters; nothing happens when it is empty.
+    parameters: they start the fit's ``message``, and ``success`` is False. Nothing happens
+    when it is empty. (No warning: a search that runs into the bound from a poor start is an
+    expected outcome of a multi-start study, and its result says so.)
     """
     if not bound:
         return
-    warnings.warn(
-        f"the fit ends at the stability bound of its parametrisation: {'; '.join(bound)}. The data may come "
-        f"from a marginally stable or unstable {what}, which the stable model cannot represent",
-        UnstableDataWarning,
-        stacklevel=3,
-    )
     fit["success"] = False
-    fit["message"] = "at the stability bound: " + "; ".join(bound) + "; " + fit["message"]
+    fit["message"] = (
+        "at the stability bound of the parametrisation: " + "; ".join(bound) + " (the data may come from a "
+        "marginally stable or unstable system, which the stable model cannot represent); " + fit["message"]
+    )
 
 
 #: The searches of :func:`~hoverlib.ident.fit_tf` and :func:`~hoverlib.ident.fit_chain` (the optimiser is ``method``).

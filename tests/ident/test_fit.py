@@ -203,12 +203,12 @@ def test_a_fit_that_ends_at_the_stability_bound_is_flagged_naming_the_parameter(
     t = np.arange(4000) * 1e-3
     u = np.ones_like(t)
     y = lti.simulate(control.tf([9.0], [1.0, -1.0, 9.0]), t, u)
-    with pytest.warns(ident.UnstableDataWarning, match="stability bound"):
-        res = ident.fit_tf([(t, u, y)], 0, 2)
-    assert not res.success
+    res = ident.fit_tf([(t, u, y)], 0, 2)
+    assert not res.success and res.message.startswith("at the stability bound")
     assert "'ln zeta_1'" in res.message and "damping ratio of pole pair 1" in res.message
     zeta = res.summary().table.loc["pole pair 1: zeta", "value"]
     assert zeta < 1e-6  # the bound the search ended on
+    assert str(res.summary()).startswith("fit: FLAGGED: at the stability bound")
 
 
 def test_a_chain_fit_that_ends_at_the_stability_bound_is_flagged():
@@ -216,8 +216,7 @@ def test_a_chain_fit_that_ends_at_the_stability_bound_is_flagged():
     u = np.ones_like(t)
     g1, g2 = control.tf([10.0], [1.0, 10.0]), control.tf([9.0], [1.0, -1.0, 9.0])
     e = Experiment(t, u, {"y1": lti.simulate(g1, t, u), "y2": lti.simulate(g1 * g2, t, u)})
-    with pytest.warns(ident.UnstableDataWarning, match="stability bound"):
-        res = ident.fit_chain(e, [None, (0, 2)], known={0: g1})
+    res = ident.fit_chain(e, [None, (0, 2)], known={0: g1})
     assert not res.success and "block 1: parameter 'ln zeta_1'" in res.message
 
 
@@ -229,7 +228,7 @@ def test_a_lightly_damped_stable_fit_is_not_at_the_bound():
     with warnings.catch_warnings():
         warnings.simplefilter("error", ident.UnstableDataWarning)
         res = ident.fit_tf([(t, u, y)], 0, 2)
-    assert res.success
+    assert res.success and "stability bound" not in res.message
 
 
 def test_stable_noisy_data_is_not_flagged():
