@@ -72,7 +72,8 @@ def section(layer_name: str, title: str) -> list[str]:
         obj = getattr(layer, n)
         if inspect.isclass(obj):
             kind = "autoexception" if issubclass(obj, BaseException) else "autoclass"
-            out += [f".. {kind}:: {n}", "   :members:", ""]
+            mixins = [b for b in obj.__mro__[1:] if b.__module__.startswith("hoverlib.")]
+            out += [f".. {kind}:: {n}", "   :members:"] + (["   :inherited-members:"] if mixins else []) + [""]
         else:
             out += [f".. autofunction:: {n}", ""]
     for n in data:
