@@ -54,3 +54,16 @@ def test_general_docstrings_use_no_book_vocabulary(modname: str) -> None:
                     docs[f"{name}.{attr}"] = inspect.getdoc(member) or ""
     bad = {k: BOOK_WORDS.findall(v) for k, v in docs.items() if BOOK_WORDS.search(v)}
     assert not bad, f"{modname}: book vocabulary in docstrings {bad}"
+
+
+@pytest.mark.parametrize("modname", _modules())
+def test_the_examples_in_the_docstrings_run(modname: str) -> None:
+    """The docstrings' examples (shown in the API reference) give what they say."""
+    import doctest
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    mod = importlib.import_module(modname)
+    result = doctest.testmod(mod, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE, report=False)
+    assert result.failed == 0, f"{modname}: {result.failed} of {result.attempted} doctest examples failed"
