@@ -15,15 +15,18 @@ from the Jacobian at the optimum.
 :mod:`hoverlib.ident.search`
     the thesis's Powell with its Coggins line search, and DFP;
 :mod:`hoverlib.ident.fit`
-    the costs (Eqs 3.12-3.14), :func:`fit_tf` and its :class:`FitResult`;
+    the costs (Eqs 3.12-3.14), :func:`~hoverlib.ident.fit_tf` and its :class:`~hoverlib.ident.FitResult`;
 :mod:`hoverlib.ident.chain`
-    :func:`fit_chain`, a chain of blocks with a trace after each (Eqs 7.1-7.3);
+    :func:`~hoverlib.ident.fit_chain`, a chain of blocks with a trace after each (Eqs 7.1-7.3);
 :mod:`hoverlib.ident.uncertainty`
     covariance, Cramér-Rao bound, delta method.
 """
 
 from hoverlib.ident.chain import ChainFitResult, fit_chain
-from hoverlib.ident.fit import METHODS, FitResult, UnstableDataWarning, cost, fit_tf, multi_trace_cost
+from hoverlib.ident.costs import cost, multi_trace_cost
+from hoverlib.ident.fit import FitResult, fit_tf
+from hoverlib.ident.problem import METHODS, UnstableDataWarning
+from hoverlib.ident.summary import FitSummary
 from hoverlib.ident.uncertainty import Estimate, delta_method
 
 __all__ = [
@@ -35,6 +38,7 @@ __all__ = [
     "delta_method",
     "FitResult",
     "fit_tf",
+    "FitSummary",
     "ChainFitResult",
     "fit_chain",
 ]

@@ -1,7 +1,7 @@
 """The uncertainty of an identified model: Gauss-Newton covariance, Cramér-Rao bound and the delta method.
 
 A fit's parameters ``x`` (:mod:`hoverlib.ident`) are in the parametrisation's log and
-DC-gain form; the ledger's quantities are coefficients of printed factors. This
+DC-gain form; the quantities a user reads are poles, zeros, factors and gains. This
 module holds the covariance of ``x`` at an optimum, the Cramér-Rao bound of an
 experiment at the true model, and the one delta-method helper that carries either
 to any quantity of the model:
@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Estimate", "delta_method", "covariance", "cramer_rao_cov"]
+__all__ = ["Estimate", "delta_method", "jacobian", "covariance", "cramer_rao_cov"]
 
 
 def _h_inverse(H: np.ndarray) -> np.ndarray:
@@ -74,7 +74,8 @@ class Estimate:
         return float(quantity(self.model_at(self.x)))
 
     def sd(self, quantity: Callable[[Any], float]) -> float:
-        """Standard deviation of ``quantity`` of the model, by the delta method (:func:`delta_method`)."""
+        """Standard deviation of ``quantity`` of the model, by the delta method
+        (:func:`~hoverlib.ident.delta_method`)."""
         return delta_method(self, quantity)[1]
 
 
@@ -83,20 +84,30 @@ def delta_method(est: Any, quantity: Callable[[Any], float]) -> tuple[float, flo
 
     ``sd^2 = g^T cov g`` with ``g`` the central-difference gradient of
     ``quantity(model_at(x))`` with respect to the fit's parameters ``x`` (which are in
-    log and DC-gain form, not the ledger's quantities). ``quantity`` takes the model
+    log and DC-gain form, not in the user's quantities). ``quantity`` takes the model
     (:class:`~hoverlib.lti.factors.ZPK`, or the list of block ZPKs of a chain), e.g.
     ``lambda m: m.printed().pole_quads[0][1]``.
     """
     e = est if isinstance(est, Estimate) else est.estimate  # an Estimate, or a fit result
     q0 = float(quantity(e.model_at(e.x)))
-    g = np.empty(e.x.size)
-    for i in range(e.x.size):
-        h = 1e-6 * max(abs(e.x[i]), 1.0)
-        d = np.zeros_like(e.x)
-        d[i] = h
-        g[i] = (float(quantity(e.model_at(e.x + d))) - float(quantity(e.model_at(e.x - d)))) / (2 * h)
+    g = jacobian(lambda x: np.array([float(quantity(e.model_at(x)))]), e.x)[0]
     var = float(g @ e.cov @ g)
     return q0, math.sqrt(max(var, 0.0))
+
+
+def jacobian(f: Callable[[np.ndarray], np.ndarray], x: np.ndarray) -> np.ndarray:
+    """Central-difference Jacobian of the vector function ``f`` at ``x`` (rows: outputs), steps ``1e-6 max(|x_i|, 1)``.
+
+    The gradient of the delta method (:func:`~hoverlib.ident.delta_method`); a non-finite output gives a
+    non-finite row.
+    """
+    cols = []
+    for i in range(x.size):
+        h = 1e-6 * max(abs(x[i]), 1.0)
+        d = np.zeros_like(x)
+        d[i] = h
+        cols.append((np.asarray(f(x + d), dtype=float) - np.asarray(f(x - d), dtype=float)) / (2 * h))
+    return np.column_stack(cols) if cols else np.zeros((0, 0))
 
 
 def covariance(

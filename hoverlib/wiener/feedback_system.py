@@ -7,10 +7,10 @@ and feeds back ``u = -C (g + M n)``, so that
 
     g = (1 - H) P D v - H M n,        u = -H D v - (H / P) M n,      H = C P / (1 + C P)
 
-(Eqs 8.4-8.9). :func:`loop` closes it around any controller (with an optional actuator
-before the plant, the lag of Fig 8.6) as one state model (:class:`Loop`), with its
+(Eqs 8.4-8.9). :func:`~hoverlib.wiener.loop` closes it around any controller (with an optional actuator
+before the plant, the lag of Fig 8.6) as one state model (:class:`~hoverlib.wiener.Loop`), with its
 poles, its mean squares ``g^2``, ``u^2`` (Eq G3) and the cost ``g^2 + lam u^2`` of
-Eq 8.2; :meth:`Loop.simulate` drives it with sampled white noise (:func:`white_noise`).
+Eq 8.2; :meth:`~hoverlib.wiener.Loop.simulate` drives it with sampled white noise (:func:`hoverlib.wiener.white_noise`).
 
 The blocks are checked here for the designs too (:mod:`hoverlib.wiener`,
 :mod:`hoverlib.wiener.lqg`): ``P``, ``D`` and ``M`` are SISO continuous-time transfer
@@ -22,6 +22,7 @@ noise level ``m`` (then ``|M(jw)|^2 = m^2``: the thesis's ``|M|^2 = 0.001`` is
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -32,11 +33,12 @@ import scipy.linalg
 from hoverlib import lti
 from hoverlib.lti.factors import siso_polys
 from hoverlib.wiener.spectral_factorisation import AXIS_TOL, h2_norm2
+from hoverlib.wiener.stability import Margins, margins
 
 __all__ = [
-    "white_noise",
     "Loop",
     "loop",
+    "ClosedLoopResult",
 ]
 
 
@@ -154,32 +156,9 @@ def ss_matrices(sys: object) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.nda
 # --------------------------------------------------------------------------- the loop of Fig 8.1
 
 
-def white_noise(rng: np.random.Generator, n: int, dt: float) -> np.ndarray:
-    """``n`` samples of unit white noise for a zero-order-hold simulation with step ``dt``.
-
-    Unit two-sided spectral density in the convention of Eq G3 (``(1/2 pi) integral``):
-    a continuous white noise of intensity 1 averaged over each interval ``dt`` has
-    variance ``1/dt``, so the samples are ``N(0, 1/dt)``.
-
-    Raises
-    ------
-    ValueError
-        If ``rng`` is not a numpy Generator, ``n`` not a positive integer, or ``dt``
-        not positive and finite.
-    """
-    if not isinstance(rng, np.random.Generator):
-        raise ValueError(
-            f"rng must be a numpy.random.Generator (np.random.default_rng(seed)), got {type(rng).__name__}"
-        )
-    _positive_finite("dt", dt)
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"n must be a positive integer, got {n!r}")
-    return rng.standard_normal(n) / math.sqrt(dt)
-
-
 @dataclass(frozen=True)
 class Loop:
-    """The loop of Fig 8.1 closed with a controller (:func:`loop`).
+    """The loop of Fig 8.1 closed with a controller (:func:`~hoverlib.wiener.loop`).
 
     The closed loop is one state model with inputs ``(v, n)`` (sea and measurement
     noise) and outputs ``g`` (rows ``Cg``, ``Dg``) and ``u`` (``Cu``, ``Du``).
@@ -193,6 +172,9 @@ class Loop:
     g_var, u_var : float
         ``g^2``, ``u^2`` (Eq G3 mean squares; ``inf`` for ``u`` when the controller
         passes white noise straight through; ``nan`` when the loop is unstable).
+    loop_gain : control.StateSpace
+        The loop transfer function ``L = C A P`` (controller, actuator, plant), whose
+        negative feedback closes the loop; its margins are :attr:`margins`.
     """
 
     A: np.ndarray = field(repr=False)
@@ -205,6 +187,14 @@ class Loop:
     stable: bool
     g_var: float
     u_var: float
+    loop_gain: control.StateSpace | None = field(default=None, repr=False)
+
+    @property
+    def margins(self) -> Margins:
+        """Gain and phase margins of the loop (:func:`hoverlib.wiener.margins` of :attr:`loop_gain`)."""
+        if self.loop_gain is None:
+            raise ValueError("this loop was built without its loop transfer function: close it with loop()")
+        return margins(self.loop_gain)
 
     def _ch(self, C: np.ndarray, D: np.ndarray, j: int) -> control.StateSpace:
         return control.ss(self.A, self.B[:, j : j + 1], C, D[:, j : j + 1])
@@ -237,9 +227,9 @@ class Loop:
     def sampled_g_var(self, dt: float) -> float:
         """Exact mean square of ``g`` at the samples of a zero-order-hold simulation with step ``dt``.
 
-        Both noises held constant over each step at ``N(0, 1/dt)`` (:func:`white_noise`):
+        Both noises held constant over each step at ``N(0, 1/dt)`` (:func:`hoverlib.wiener.white_noise`):
         the discrete Lyapunov equation of the exact ZOH discretisation. It tends to
-        :attr:`g_var` (the Eq G3 integral) as ``dt -> 0``; the difference is the
+        ``g_var`` (the Eq G3 integral) as ``dt -> 0``; the difference is the
         discretisation of the white noise, not of the simulation, which is exact.
         """
         _positive_finite("dt", dt)
@@ -311,13 +301,14 @@ def loop(P: object, D: object, M: object, C: object, *, actuator: object | None 
 
     The disturbance enters at the plant input after the actuator; the measurement noise
     at the controller input. ``C = 0`` (a constant) gives the open loop. ``P``, ``D``
-    and ``M`` are validated as for :func:`optimal_h` (stable, proper; ``M`` may be a
+    and ``M`` are validated as for :func:`~hoverlib.wiener.optimal_h` (stable, proper; ``M`` may be a
     constant level); ``C`` and ``actuator`` may be any proper SISO systems.
 
     Returns
     -------
     Loop
-        The closed-loop state model, its poles, stability and the mean squares ``g^2``, ``u^2``.
+        The closed-loop state model, its poles, stability, the mean squares ``g^2``, ``u^2``
+        and the loop transfer function with its gain and phase margins (:attr:`~hoverlib.wiener.Loop.margins`).
 
     Raises
     ------
@@ -378,4 +369,52 @@ def loop(P: object, D: object, M: object, C: object, *, actuator: object | None 
         g_var, u_var = _ms(A, B, Cg, Dg), _ms(A, B, Cu, Du)
     else:
         g_var = u_var = math.nan
-    return Loop(A=A, B=B, Cg=Cg, Dg=Dg, Cu=Cu, Du=Du, poles=poles, stable=stable, g_var=g_var, u_var=u_var)
+    L = _as_ss(C) * _as_ss(1.0 if actuator is None else actuator) * _as_ss(P)
+    return Loop(A=A, B=B, Cg=Cg, Dg=Dg, Cu=Cu, Du=Du, poles=poles, stable=stable, g_var=g_var, u_var=u_var,
+                loop_gain=L)  # fmt: skip
+
+
+def _as_ss(sys: object) -> control.StateSpace:
+    """A block (a system or a constant gain) as a state model, in the modal form of :func:`realise`."""
+    if isinstance(sys, control.LTI):
+        return realise(sys)
+    return control.ss(np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), [[float(sys)]])
+
+
+class ClosedLoopResult:
+    """What a design knows of its closed loop: the loop of its blocks ``P``, ``D``, ``M`` closed by its ``C``.
+
+    For a result (a dataclass) with the attributes ``P``, ``D``, ``M``, ``C`` and
+    ``actuator``: :attr:`loop` (:func:`loop`, the actuator between controller and plant),
+    its :attr:`poles`, :attr:`stable`, :attr:`margins`, and :meth:`plot`, the Bode plot of
+    the loop transfer function with its margins.
+    """
+
+    @functools.cached_property
+    def loop(self) -> Loop:
+        """The loop closed by ``C`` (:func:`hoverlib.wiener.loop`), with the actuator if one was given."""
+        if self.C is None:  # type: ignore[attr-defined]
+            raise ValueError(f"the optimum at lam = {self.lam:g} has no proper controller C: there is no loop "  # type: ignore[attr-defined]
+                             "to close")  # fmt: skip
+        if self.P is None:  # type: ignore[attr-defined]
+            raise ValueError("this result was made without its blocks P, D, M: build it with design() or lqg_design()")
+        return loop(self.P, self.D, self.M, self.C, actuator=self.actuator)  # type: ignore[attr-defined]
+
+    @property
+    def poles(self) -> np.ndarray:
+        """Poles of the closed loop (:attr:`loop`)."""
+        return self.loop.poles
+
+    @property
+    def stable(self) -> bool:
+        """Whether the closed loop (:attr:`loop`) is internally stable."""
+        return self.loop.stable
+
+    @property
+    def margins(self) -> Margins:
+        """Gain and phase margins of the loop ``C A P`` (:class:`~hoverlib.wiener.Margins`)."""
+        return self.loop.margins
+
+    def plot(self, axes=None):
+        """Bode plot of the loop transfer function with its margins (:meth:`~hoverlib.wiener.Margins.plot`)."""
+        return self.margins.plot(axes)

@@ -5,41 +5,41 @@ The problem (§§8.1.1-8.1.2)
 The loop of Fig 8.1 (:mod:`hoverlib.wiener.feedback_system`): the sea disturbance ``D v``
 (``v`` unit white noise) enters at the input of the plant ``P`` (heave dynamics), the
 controller ``C`` sees the plant output ``g`` plus measurement noise ``M n`` and feeds
-back ``u = -C (g + M n)``, so that
+back ``u = -C (g + M n)``, so that::
 
     g = (1 - H) P D v - H M n,        u = -H D v - (H / P) M n,      H = C P / (1 + C P)
 
 (Eqs 8.4-8.9). A mean square is an H2 norm squared in the convention of Eq G3
-(:func:`h2_norm2`). The design minimises ``e^2 = g^2 + lam u^2`` (Eq 8.2):
+(:func:`~hoverlib.wiener.h2_norm2`). The design minimises ``e^2 = g^2 + lam u^2`` (Eq 8.2)::
 
     e^2 = (1/2 pi) integral |1 - H|^2 phi_p + |H|^2 phi_q dw,
     phi_p = |P D|^2 (Eq 8.11),   phi_q = |M|^2 + lam (|D|^2 + |M/P|^2)    (Eq 8.14 - psi's).
 
-Eq 8.12 as printed, ``|M|^2 + lam |D|^2 + |M/P|^2``, misplaces the bracket of the
+Eq 8.12 as the thesis writes it, ``|M|^2 + lam |D|^2 + |M/P|^2``, misplaces the bracket of the
 ``lam`` term (Eq 8.9 gives ``lam |H|^2 (|D|^2 + |M/P|^2)``; Eq 8.14 has it right).
 
 The realisable optimum (Appendix G)
 -----------------------------------
 Wiener's solution factors ``phi_r = phi_p + phi_q = psi(s) psi(-s)`` (Eqs G6-G7),
-``psi`` with all poles and zeros in the left half-plane (:func:`spectral_factor`), and
-takes the causal part ``[.]_+`` of ``phi_p / psi(-s)`` (:func:`causal_part`; both in
-:mod:`hoverlib.wiener.spectral_factorisation`):
+``psi`` with all poles and zeros in the left half-plane (:func:`~hoverlib.wiener.spectral_factor`), and
+takes the causal part ``[.]_+`` of ``phi_p / psi(-s)`` (:func:`~hoverlib.wiener.causal_part`; both in
+:mod:`hoverlib.wiener.spectral_factorisation`), computed by :func:`~hoverlib.wiener.optimal_h`::
 
-    H(s) = [ phi_p(s) / psi(-s) ]_+ / psi(s)                             (:func:`optimal_h`)
+    H(s) = [ phi_p(s) / psi(-s) ]_+ / psi(s)
 
-Eq G8 as printed, ``H = phi_p / (psi(s) psi(-s))``, drops the causal part: it is the
+Eq G8 as the thesis writes it, ``H = phi_p / (psi(s) psi(-s))``, drops the causal part: it is the
 *unrealisable* (two-sided) Wiener filter, whose poles include the mirror images of
-``psi``'s zeros, so it violates G5 (:func:`noncausal_h` evaluates it on the jw axis).
-The controller follows from Eq 8.5, ``C = H / (P (1 - H))`` (:func:`controller`), and
-:func:`design` gives ``H``, ``C`` and the costs at once.
+``psi``'s zeros, so it violates G5 (:func:`~hoverlib.wiener.noncausal_h` evaluates it on the jw axis).
+The controller follows from Eq 8.5, ``C = H / (P (1 - H))`` (:func:`~hoverlib.wiener.controller`), and
+:func:`~hoverlib.wiener.design` gives ``H``, ``C`` and the costs at once.
 
 The LQG alternative (§8.0)
 --------------------------
-:func:`lqg_controller` (:mod:`hoverlib.wiener.lqg`): Kalman filter plus state feedback, the
+:func:`~hoverlib.wiener.lqg_controller` (:mod:`hoverlib.wiener.lqg`): Kalman filter plus state feedback, the
 separation principle §8.0 names; for ``lam > 0`` the same optimum by another route.
 
-Conventions
------------
+Blocks and signs
+----------------
 ``P``, ``D`` and ``M`` are SISO continuous-time transfer functions (or state-space
 systems); ``M`` may also be a constant noise level ``m`` (then ``|M(jw)|^2 = m^2``:
 the thesis's ``|M|^2 = 0.001`` is ``m = sqrt(0.001)``). The controller's sign is the
@@ -59,6 +59,7 @@ import scipy.linalg
 import scipy.signal
 
 from hoverlib.wiener.feedback_system import (
+    ClosedLoopResult,
     check_lam,
     noise_block,
     noise_spectrum,
@@ -178,7 +179,7 @@ def optimal_h(P: object, D: object, M: object, lam: float = 0.0) -> control.Tran
 
 
 def noncausal_h(P: object, D: object, M: object, lam: float = 0.0) -> Callable[[np.ndarray], np.ndarray]:
-    """Eq G8 / the first Eq 8.13 as printed, ``H = phi_p / (psi psi~)``, as a function of ``w`` (rad/s).
+    """The unrealisable (two-sided) Wiener filter ``H = phi_p / (psi psi~)`` on the jw axis (Eq G8 / the first Eq 8.13).
 
     The unrealisable (two-sided) Wiener filter: real and between 0 and 1 on the jw
     axis, ``phi_p / (phi_p + phi_q)``. As a rational function of ``s`` its poles are
@@ -227,8 +228,9 @@ def controller(P: object, H: object) -> control.TransferFunction:
 
 
 @dataclass(frozen=True)
-class Design:
-    """A Wiener design (:func:`design`): ``H``, its controller ``C``, the costs.
+class Design(ClosedLoopResult):
+    """A Wiener design (:func:`~hoverlib.wiener.design`): the optimal closed loop ``H``, its controller ``C``, the
+    costs, the loop.
 
     ``g_var``, ``u_var`` are the mean squares of Eq G3 under the optimal ``H``
     (``u_var`` is ``inf`` when the optimum passes white measurement noise to ``u``,
@@ -236,6 +238,12 @@ class Design:
     ``None`` when ``H / (P (1 - H))`` is improper (at ``lam = 0`` with a plant of
     relative degree 2 or more the optimum is not realisable by any proper
     controller).
+
+    The design carries its blocks, so its closed loop is at hand: :attr:`~hoverlib.wiener.loop` is the
+    loop of ``P``, ``D``, ``M`` closed by ``C`` (with the ``actuator`` between controller
+    and plant, if one was given to :func:`~hoverlib.wiener.design`: the design itself assumes none),
+    with its poles, stability, mean squares and gain and phase margins
+    (:attr:`poles`, :attr:`stable`, :attr:`margins`).
     """
 
     lam: float
@@ -244,18 +252,34 @@ class Design:
     g_var: float
     u_var: float
     cost: float
+    P: object = field(default=None, repr=False, compare=False)
+    D: object = field(default=None, repr=False, compare=False)
+    M: object = field(default=None, repr=False, compare=False)
+    actuator: object = field(default=None, repr=False, compare=False)
 
 
 def _modal(sys: object) -> control.StateSpace:
     return realise(sys) if isinstance(sys, control.LTI) else control.ss([], [], [], [[float(sys)]])  # type: ignore[arg-type]
 
 
-def design(P: object, D: object, M: object, lam: float = 0.0) -> Design:
-    """The exact Wiener design at ``lam``: :func:`optimal_h`, :func:`controller` and its costs.
+def design(P: object, D: object, M: object, lam: float = 0.0, *, actuator: object | None = None) -> Design:
+    """The optimal (Wiener) feedback design for ``g^2 + lam u^2``: ``H``, the controller ``C``, costs and loop.
 
-    The mean squares come from ``H`` directly: ``g = (1 - H) P D v - H M n`` and
-    ``u = -H D v - (H / P) M n`` (Eqs 8.4-8.9), each channel a series connection of
-    modal realisations (no polynomial products).
+    :func:`~hoverlib.wiener.optimal_h` and :func:`~hoverlib.wiener.controller` (Eqs 8.11-8.14). The mean squares
+    come from
+    ``H`` directly: ``g = (1 - H) P D v - H M n`` and ``u = -H D v - (H / P) M n``
+    (Eqs 8.4-8.9), each channel a series connection of modal realisations (no
+    polynomial products). ``actuator`` (a proper SISO system, optional) is not part of
+    the optimisation; it sits between controller and plant in :attr:`~hoverlib.wiener.Design.loop`, whose
+    poles, stability and margins then show what it does to the design.
+
+    Examples
+    --------
+    >>> import control
+    >>> from hoverlib import wiener
+    >>> d = wiener.design(control.tf([1.0], [1.0, 1.0]), control.tf([1.0], [1.0, 2.0]), 0.1, lam=0.01)
+    >>> d.stable, round(d.margins.phase_margin) > 45
+    (True, True)
     """
     lam = check_lam(lam)
     H = optimal_h(P, D, M, lam)
@@ -273,7 +297,7 @@ def design(P: object, D: object, M: object, lam: float = 0.0) -> Design:
     hmp = control.minreal(control.tf(poly_mul(nH, dP, nM), poly_mul(dH, nP, dM)), verbose=False)  # H M / P
     u_var = h2_norm2(Hs * Ds) + (h2_norm2(_modal(hmp)) if _proper(hmp) else math.inf)
     cost = g_var + (lam * u_var if lam > 0 else 0.0)
-    return Design(lam=lam, H=H, C=C, g_var=g_var, u_var=u_var, cost=cost)
+    return Design(lam=lam, H=H, C=C, g_var=g_var, u_var=u_var, cost=cost, P=P, D=D, M=M, actuator=actuator)
 
 
 def _proper(sys: control.TransferFunction) -> bool:
@@ -282,7 +306,7 @@ def _proper(sys: control.TransferFunction) -> bool:
 
 
 def thesis_controller(gain: float, pole: float = 1.4) -> control.TransferFunction:
-    """The thesis's controller, Eq 8.17b: ``C(s) = K s^2 / (s + a)^4`` (``a = 1.4`` rad/s as printed).
+    """The thesis's controller, Eq 8.17b: ``C(s) = K s^2 / (s + a)^4`` (the thesis's ``a = 1.4`` rad/s).
 
     Raises
     ------
