@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parents[1]
 def _pytest(tmp_path: Path, **env: str) -> subprocess.CompletedProcess[str]:
     e = {k: v for k, v in os.environ.items() if k != "REQUIRE_THESIS"}
     e.update({"THESIS_DIR": str(tmp_path / "no-thesis-here"), **env})
-    files = ["tests/test_transcription.py", "tests/test_parameters.py"]
+    files = ["tests/thesis/test_transcription.py", "tests/thesis/test_parameters.py"]
     return subprocess.run(
         [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *files],
         cwd=REPO,

@@ -27,7 +27,7 @@ Nearly repeated poles are kept together as blocks (see
 :mod:`hoverlib.lti.fractions`), so the responses are accurate to about
 1e-9 relative or better for repeated real and complex poles up to multiplicity
 6, complex pairs arbitrarily close to the real axis and pole magnitudes from
-1e-2 to 1e4, starting from expanded coefficients (``tests/test_lti.py`` checks
+1e-2 to 1e4, starting from expanded coefficients (``tests/lti/test_response.py`` checks
 this against :func:`hoverlib.lti.reference.mp_response` over generated cases).
 
 Conventions

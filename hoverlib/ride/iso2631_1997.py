@@ -10,7 +10,7 @@ built from its own definitions:
   (``control.TransferFunction`` in rad/s). The parameters are in
   ``data/iso2631_1997_weighting_parameters.csv`` and the standard's tabulated
   one-third-octave factors (its Table 3) in ``data/iso2631_1997_weighting_factors.csv``;
-  ``tests/test_ride.py`` checks the one against the other;
+  ``tests/ride/test_ride.py`` checks the one against the other;
 * the frequency-weighted rms ``a_w`` of a spectrum (§6.4.2, :func:`~hoverlib.ride.weighted_rms`);
 * the vibration dose value (§6.3.2, :func:`~hoverlib.ride.vdv`, :func:`~hoverlib.ride.vdv_gaussian`), the motion
   sickness dose value (:func:`~hoverlib.ride.msdv`, :func:`~hoverlib.ride.msdv_stationary`) and the motion sickness
