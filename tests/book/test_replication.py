@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from bad_input import Case, check
 
 from hoverlib import ledger
 from hoverlib.book import replication
@@ -75,3 +76,32 @@ def test_landing_sentence_counts_only_judged_rows_as_thesis_numbers() -> None:
     status = "|".join(map(re.escape, ledger.STATUSES))
     named = sum(int(n) for n, _ in re.findall(r"(\d+) (" + status + r") \(", text))
     assert named == total
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "replication.page_prefix.not_a_chapter", lambda p: ledger.page_prefix("intro"), r"'intro' is not a chapter"
+    ),
+    Case(
+        "replication.rebuild.unknown",
+        lambda p: replication.rebuild("ch99.nope"),
+        r"ledger row 'ch99.nope' has no rebuild function",
+        KeyError,
+    ),
+    Case(
+        "replication.scorecard.unknown", lambda p: replication.scorecard(["ch99.nope"]), r"not in the ledger", KeyError
+    ),
+    Case(
+        "replication.summary.not_a_card",
+        lambda p: replication.summary(pd.DataFrame({"x": [1]})),
+        r"needs the columns \['evidence', 'status'\]",
+    ),
+    Case("replication.compare.unknown", lambda p: replication.compare(["ch99.nope"]), r"not in the ledger", KeyError),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -22,6 +22,7 @@ import re
 from pathlib import Path
 
 import pytest
+from bad_input import Case, check, csv_copy
 
 from hoverlib import ledger
 from hoverlib.book import scope
@@ -136,3 +137,29 @@ def test_rebuilt_figures_are_claimed_by_their_page(table, capsys) -> None:
             f"\nscope: {len(figs)} rebuilt figures, {len(no_anchor)} still without a captioned-figure anchor "
             f"(pages to convert to hoverlib.ledger.plotting.thesis_figure: {sorted(set(no_anchor['page']))})"
         )
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "scope.normalise_item.nonsense", lambda p: scope.normalise_item("Eq 7.1"), r"'Eq 7.1' is not a figure or table"
+    ),
+    Case("scope.item_label.unnormalised", lambda p: scope.item_label("fig 7.12"), r"not a normalised item"),
+    Case(
+        "scope.load_scope.duplicate",
+        lambda p: scope.load_scope(csv_copy(p, "scope.csv", lambda L: L + [L[1]])),
+        r"Fig 1.1 is listed twice",
+    ),
+    Case(
+        "scope.load_scope.status",
+        lambda p: scope.load_scope(csv_copy(p, "scope.csv", lambda L: [L[0], L[1].replace("not rebuildable", "lost")])),
+        r"column status: 'lost' is not one of",
+    ),
+    Case("scope.thesis_items.no_list", lambda p: scope.thesis_items("no list here"), r"no 'LIST OF FIGURES'"),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -8,6 +8,7 @@ from pathlib import Path
 import nbformat
 import pandas as pd
 import pytest
+from bad_input import Case, check, main_error
 
 from hoverlib import ledger
 from hoverlib.book import replication, whatif
@@ -162,3 +163,100 @@ def test_list_and_no_execute(tmp_path: Path, book_unchanged, capsys) -> None:
     out = capsys.readouterr().out
     assert "ch5.eq5_3.h_max" in out and "executed notebook" not in out
     assert not (tmp_path / "w").exists()
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "whatif.notebook_path.misspelt",
+        lambda p: whatif.notebook_path("ch05_static_measurments"),
+        r"no chapter notebook 'ch05_static_measurments' in book/; did you mean ch05_static_measurements",
+    ),
+    Case("whatif.ledger_ids.not_a_chapter", lambda p: whatif.ledger_ids("scorecard"), r"'scorecard' is not a chapter"),
+    Case(
+        "whatif.parse_assignments.malformed",
+        lambda p: whatif.parse_assignments("ch05_static_measurements", ["c_d"]),
+        r"'c_d' is not name=value",
+    ),
+    Case(
+        "whatif.parse_assignments.empty_value",
+        lambda p: whatif.parse_assignments("ch05_static_measurements", ["c_d="]),
+        r"'c_d=' is not name=value",
+    ),
+    Case(
+        "whatif.parse_assignments.twice",
+        lambda p: whatif.parse_assignments("ch05_static_measurements", ["c_d=0.6", "c_d=0.7"]),
+        r"parameter 'c_d' is given twice",
+    ),
+    Case(
+        "whatif.parse_assignments.unknown",
+        lambda p: whatif.parse_assignments("ch05_static_measurements", ["cd=0.6"]),
+        r"unknown parameter 'cd' .* did you mean 'c_d'",
+        KeyError,
+    ),
+    Case(
+        "whatif.parse_assignments.nan",
+        lambda p: whatif.parse_assignments("ch05_static_measurements", ["c_d=nan"]),
+        r"'c_d' .*nan is not finite",
+    ),
+    Case(
+        "whatif.parse_assignments.out_of_range",
+        lambda p: whatif.parse_assignments("ch05_static_measurements", ["c_d=5"]),
+        r"'c_d' .* outside its physical range",
+    ),
+    Case(
+        "whatif.parse_assignments.no_parameters",
+        lambda p: whatif.parse_assignments("scorecard", ["c_d=0.5"]),
+        r"no parameters declared for notebook 'scorecard'",
+        KeyError,
+    ),
+    Case(
+        "whatif.implied_status.unknown_status",
+        lambda p: whatif.implied_status("fine", "surrogate", True, 1.0),
+        r"status 'fine' is not one of",
+    ),
+    Case(
+        "whatif.implied_status.unknown_evidence",
+        lambda p: whatif.implied_status("misprint", "guess", True, 1.0),
+        r"evidence 'guess' is not one of",
+    ),
+    Case(
+        "whatif.compare.unknown_notebook",
+        lambda p: whatif.compare("ch99_nothing"),
+        r"no chapter notebook 'ch99_nothing'",
+    ),
+    Case(
+        "whatif.compare.out_of_range",
+        lambda p: whatif.compare("ch05_static_measurements", c_d=5.0),
+        r"'c_d' .* outside its physical range",
+    ),
+    Case(
+        "whatif.execute.into_book",
+        lambda p: whatif.execute("ch05_static_measurements", {}, whatif.book_dir()),
+        r"a what-if run never writes into book/",
+    ),
+    Case(
+        "whatif.run.unknown_notebook", lambda p: whatif.run("ch99_nothing", []), r"no chapter notebook 'ch99_nothing'"
+    ),
+    Case(
+        "whatif.run.malformed",
+        lambda p: whatif.run("ch05_static_measurements", ["c_d"], p, execute_notebook=False),
+        r"'c_d' is not name=value",
+    ),
+    Case(
+        "whatif.main.unknown_notebook",
+        lambda p: main_error(["ch99_nothing", "--no-execute"]),
+        r"exit 2: whatif: error: no chapter notebook 'ch99_nothing'",
+    ),
+    Case(
+        "whatif.main.unknown_parameter",
+        lambda p: main_error(["ch05_static_measurements", "rh=1.2", "--no-execute"]),
+        r"exit 2: whatif: error: unknown parameter 'rh' .* did you mean 'rho'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

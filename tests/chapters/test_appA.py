@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
+from bad_input import Case, check
 
 from hoverlib.chapters import appA
 from hoverlib.craft import lumped_parameter as lp
@@ -46,3 +49,19 @@ def test_wall_modulus_required_matches_the_identified_response() -> None:
 def test_dimension_table_flags_only_a4() -> None:
     t = appA.dimension_table()
     assert list(t.index[~t["consistent"]]) == ["A4 as printed"]
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.appA.model.reading",
+        lambda p: appA.model(appA.Inputs.build(), "absolut"),
+        r"reading must be 'absolute' or 'gauge'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
+from bad_input import Case, check
 
 from hoverlib import ledger
 from hoverlib.chapters import appB
@@ -62,3 +65,27 @@ def test_the_models_are_built_from_the_rebuilt_entries() -> None:
 def test_bad_input(call, exc: type[BaseException], match: str) -> None:  # noqa: ANN001
     with pytest.raises(exc, match=match):
         call()
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("rebuild.appB.column.unknown", lambda p: appB.column("1.80"), r"Table A has no column '1.80'"),
+    Case(
+        "rebuild.appB.rebuild_entry.unknown",
+        lambda p: appB.rebuild_entry(appB.Inputs.build(), "v_3", "1.78"),
+        r"no formula for Table A entry 'v_3'",
+    ),
+    Case("rebuild.appB.row_id.column", lambda p: appB.row_id("v_1", "1.80"), r"Table A has no column '1.80'"),
+    Case("rebuild.appB.row_id.entry", lambda p: appB.row_id("v_3", "1.78"), r"Table A entry 'v_3' is not rebuilt"),
+    Case(
+        "rebuild.appB.b11_model.column",
+        lambda p: appB.b11_model(appB.Inputs.build(), "9"),
+        r"Table A has no column '9'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.chapters import appC
 
@@ -41,3 +43,16 @@ def test_natural_frequency_scales_with_the_input_mass() -> None:
 def test_lift_at_a_printed_angle_is_the_table() -> None:
     d = appC.lift_at(10.0)
     assert len(d) == 12 and d["h_n_cm"].is_monotonic_increasing
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("rebuild.appC.lift_at.nan", lambda p: appC.lift_at(NAN), r"alpha_deg must lie in \[0, 20\], got nan"),
+    Case("rebuild.appC.lift_at.outside", lambda p: appC.lift_at(25.0), r"alpha_deg must lie in \[0, 20\], got 25"),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

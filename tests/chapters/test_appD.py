@@ -6,8 +6,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from bad_input import Case, check
 
 from hoverlib import lti
 from hoverlib.chapters import appD
@@ -58,3 +61,19 @@ def test_hold_table_and_live_errors() -> None:
     assert live["ilt"] == pytest.approx(lti.relative_error(lti.step(models.G_alpha(), appD.conditioning_grid(INPUTS)),
                                                           appD.eq_7_1_reference(INPUTS)))  # fmt: skip
     assert np.isfinite(list(live.values())).all()
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.appD.Inputs.build.zero_dt",
+        lambda p: appD.Inputs.build(conditioning_dt=0.0),
+        r"parameter 'conditioning_dt' .* outside its physical range",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -8,7 +8,13 @@ x86-64 with numpy's AVX2 kernels and with them disabled), or with tolerances.
 
 from __future__ import annotations
 
+from pathlib import Path
+
+import control
+import numpy as np
+import pandas as pd
 import pytest
+from bad_input import MC_COLUMNS, MC_ROW, NAN, Case, check
 
 from hoverlib.chapters import appE
 
@@ -59,3 +65,81 @@ def test_monte_carlo_summary_within_tolerances() -> None:
     assert _within(med[("Eq 7.1", "least_squares")], 150)
     assert med[("Eq 7.1", "powell")] >= budget / 2
     assert (mc.nfev[mc.method != "least_squares"] <= 1.25 * budget).all()  # DFP checks its budget per iteration
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.appE.perturbed_start.negative_scale",
+        lambda p: appE.perturbed_start(control.tf([1.0], [1.0, 1.0]), -0.5, 1),
+        r"scale must be a finite number >= 0 .*, got -0.5",
+    ),
+    Case(
+        "rebuild.appE.perturbed_start.nan_scale",
+        lambda p: appE.perturbed_start(control.tf([1.0], [1.0, 1.0]), NAN, 1),
+        r"scale must be a finite number >= 0 .*, got nan",
+    ),
+    Case(
+        "rebuild.appE.perturbed_start.improper",
+        lambda p: appE.perturbed_start(control.tf([1.0, 1.0, 1.0], [1.0, 1.0]), 0.5, 1),
+        r"not proper",
+    ),
+    Case(
+        "rebuild.appE.monte_carlo.no_systems",
+        lambda p: appE.monte_carlo({}),
+        r"monte_carlo: no systems",
+    ),
+    Case(
+        "rebuild.appE.monte_carlo.negative_noise",
+        lambda p: appE.monte_carlo(
+            {"x": (control.tf([1.0], [1.0, 1.0]), 0, 1, np.arange(50) * 0.01)}, noise_levels=(-0.01,)
+        ),
+        r"noise_levels must be non-empty, finite and >= 0, got \(-0.01,\)",
+    ),
+    Case(
+        "rebuild.appE.monte_carlo.no_starts",
+        lambda p: appE.monte_carlo({"x": (control.tf([1.0], [1.0, 1.0]), 0, 1, np.arange(50) * 0.01)}, n_starts=0),
+        r"n_starts must be an integer >= 1, got 0",
+    ),
+    Case(
+        "rebuild.appE.powell_test_scaling.zero_scale",
+        lambda p: appE.powell_test_scaling(scales=(0.0,)),
+        r"scales must be a non-empty sequence of positive finite factors, got \(0.0,\)",
+    ),
+    Case(
+        "rebuild.appE.powell_test_scaling.empty",
+        lambda p: appE.powell_test_scaling(scales=()),
+        r"scales must be a non-empty sequence",
+    ),
+    Case(
+        "rebuild.appE.powell_test_scaling.x0_shape",
+        lambda p: appE.powell_test_scaling(scales=(1.0,), x0=(1.0,)),
+        r"x0 must be two finite numbers, got \(1.0,\)",
+    ),
+    Case(
+        "rebuild.appE.powell_comparison.method",
+        lambda p: appE.powell_comparison(("newton",)),
+        r"methods must be a non-empty sequence of 'powell_thesis' and 'powell', got \('newton',\)",
+    ),
+    Case(
+        "rebuild.appE.monte_carlo_summary.columns",
+        lambda p: appE.monte_carlo_summary(pd.DataFrame({"x": [1]}), 1000),
+        r"mc lacks column\(s\) \['system', 'method'",
+    ),
+    Case(
+        "rebuild.appE.monte_carlo_summary.empty",
+        lambda p: appE.monte_carlo_summary(MC_COLUMNS, 1000),
+        r"mc has no rows",
+    ),
+    Case(
+        "rebuild.appE.monte_carlo_summary.budget",
+        lambda p: appE.monte_carlo_summary(MC_ROW, 0),
+        r"budget must be a positive integer number of evaluations, got 0",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

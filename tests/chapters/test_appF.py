@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
+from bad_input import Case, check
 
 from hoverlib.chapters import appF
 from hoverlib.craft import static
@@ -37,3 +40,24 @@ def test_inputs_reach_the_rows() -> None:
 def test_parameters_7_10_bad_reading(args: tuple, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         appF.parameters_7_10(INPUTS, *args)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.appF.parameters_7_10.reading",
+        lambda p: appF.parameters_7_10(appF.Inputs.build(), "estimated"),
+        r"reading must be 'measured' or 'lift slope'",
+    ),
+    Case(
+        "rebuild.appF.parameters_7_10.form",
+        lambda p: appF.parameters_7_10(appF.Inputs.build(), "measured", "7.8"),
+        r"form must be 'F.1' or '7.9'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import control
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.chapters import ch2
 from hoverlib.craft import static
@@ -51,3 +54,16 @@ def test_rigid_skirt_rows_are_the_table() -> None:
     assert set(ch2.G_CH_IDS) | {"ch2.froude.C_B_error_exponent", "ch2.froude.C_B_required_exponent"} == set(
         ch2.LEDGER.ids()
     )
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("rebuild.ch2.inner_loop.nan_gain", lambda p: ch2.inner_loop(ch2.Inputs.build(), NAN), r"k_p must be finite"),
+    Case("rebuild.ch2.system.nan_gain", lambda p: ch2.system(ch2.Inputs.build(), k_a=NAN), r"k_a must be finite"),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

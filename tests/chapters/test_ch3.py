@@ -8,8 +8,11 @@ AVX2 kernels and with them disabled).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from bad_input import Case, check
 
 from hoverlib.chapters import ch3
 
@@ -39,3 +42,17 @@ def test_demo_record_follows_the_inputs() -> None:
     assert not np.allclose(other.y, e.y)
     quiet = ch3.demo_experiment(INPUTS.replace(surrogate_noise=0.0))
     np.testing.assert_array_equal(quiet.y, quiet.clean["y"])
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("ch3.Inputs.noise", lambda p: ch3.Inputs.build(surrogate_noise=-0.1), r"surrogate_noise.*physical range"),
+    Case("ch3.Inputs.seed", lambda p: ch3.Inputs.build(identification_seed=1.5), r"identification_seed.*an integer"),
+    Case("ch3.Inputs.unknown", lambda p: ch3.Inputs.build(seed=1), r"unknown parameter 'seed'", KeyError),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib import ledger
 from hoverlib.chapters import ch5
@@ -97,3 +98,25 @@ def test_the_eq_5_3_erratum_arithmetic() -> None:
     printed = 0.32 / math.sqrt(0.61 * 4.314 * v2)
     assert f"{right:.4f}" in text and f"{printed:.3f}" in text
     assert re.search(r"\(errata-ch5-eq5-3-root\)=\n### Eq 5.3.* — misprint", text)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.ch5.cell_id.fraction", lambda p: ch5.cell_id(2.5, 5), r"h_n_cm = 2.5 is not on the grid of Table 5.1"
+    ),
+    Case("rebuild.ch5.cell_id.nan", lambda p: ch5.cell_id(NAN, 5), r"h_n_cm = nan is not on the grid"),
+    Case("rebuild.ch5.cell_id.off_grid", lambda p: ch5.cell_id(3, 7), r"alpha_deg = 7 is not on the grid"),
+    Case("rebuild.ch5.cell_id.text", lambda p: ch5.cell_id("x", 5), r"h_n_cm must be a number, got 'x'"),
+    Case(
+        "rebuild.ch5.flow_check.reading",
+        lambda p: ch5.flow_check(ch5.Inputs.build(), "exact"),
+        r"reading must be 'table' or 'printed', got 'exact'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

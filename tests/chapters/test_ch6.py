@@ -6,8 +6,11 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.chapters import ch6
 from hoverlib.craft import heave
@@ -126,3 +129,51 @@ def test_aero_drag_bad_input(kw: dict, match: str) -> None:
 def test_pc_ratio_bad_input(bad: float) -> None:
     with pytest.raises(ValueError, match="reduction"):
         ch6.pc_ratio_for_drag_reduction(bad)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("rebuild.ch6.h_loss_mm.nan", lambda p: ch6.h_loss_mm(ch6.Inputs.build(), NAN), r"h_n contains NaN"),
+    Case("rebuild.ch6.h_loss_mm.outside", lambda p: ch6.h_loss_mm(ch6.Inputs.build(), 9.0), r"outside Table 5.1"),
+    Case(
+        "rebuild.ch6.h_loss_mm.below_table",
+        lambda p: ch6.h_loss_mm(ch6.Inputs.build(), -3.0),
+        r"no height in Table 5.1 gives P_c",
+    ),
+    Case(
+        "rebuild.ch6.closed_loop_reading.unknown",
+        lambda p: ch6.closed_loop_reading(ch6.Inputs.build(), "parallel"),
+        r"reading must be one of \['nearest', 'pair', 'series'\], got 'parallel'",
+    ),
+    Case(
+        "rebuild.ch6.aero_drag.zero_pressure",
+        lambda p: ch6.aero_drag(1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0),
+        r"positive finite inputs; bad: p_c_pa=0.0",
+    ),
+    Case(
+        "rebuild.ch6.aero_drag.nan_weight",
+        lambda p: ch6.aero_drag(NAN, 1.0, 1.0, 1.0, 1.0, 1000.0, 1.0),
+        r"bad: weight_n=nan",
+    ),
+    Case(
+        "rebuild.ch6.pc_ratio_for_drag_reduction.hundred",
+        lambda p: ch6.pc_ratio_for_drag_reduction(100.0),
+        r"reduction must be in \[0, 100\) %, got 100.0",
+    ),
+    Case(
+        "rebuild.ch6.pc_ratio_for_drag_reduction.nan",
+        lambda p: ch6.pc_ratio_for_drag_reduction(NAN),
+        r"reduction must be in \[0, 100\) %, got nan",
+    ),
+    Case(
+        "rebuild.ch6.drag_reduction_at_equilibrium.zero",
+        lambda p: ch6.drag_reduction_at_equilibrium(0.0),
+        r"positive finite inputs; bad: weight_n=0.0, p_c_pa=0.0",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

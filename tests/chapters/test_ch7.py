@@ -13,9 +13,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path
+
 import control
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib import ledger
 from hoverlib.book import replication
@@ -209,3 +212,218 @@ def test_loss_curves_and_zeta_ways_follow_the_ratio() -> None:
     zw = ch7.zeta_ways(INPUTS)
     assert zw.omega_e == ch7.encounter_frequency(INPUTS) and zw.open > 0
     assert len(lc.plot().get_lines()) > 4 and zw.plot() is not None
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.ch7.experiment.unknown",
+        lambda p: ch7.experiment(ch7.Inputs.build(), "fig7_99"),
+        r"no surrogate experiment 'fig7_99'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.experiment.release_index",
+        lambda p: ch7.experiment(ch7.Inputs.build(), "release", 9),
+        r"release index must be an integer 0..5 .*, got 9",
+    ),
+    Case(
+        "rebuild.ch7.experiment.release_none",
+        lambda p: ch7.experiment(ch7.Inputs.build(), "release"),
+        r"release index .* got None",
+    ),
+    Case(
+        "rebuild.ch7.fit.unknown",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_99"),
+        r"no Chapter 7 fit 'fig7_99'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.fit.missing_trace",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_7"),
+        r"fit\('fig7_7'\) needs the trace",
+    ),
+    Case(
+        "rebuild.ch7.fit.unknown_trace",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_7", "speed"),
+        r"no trace 'speed'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.fit.reading",
+        lambda p: ch7.fit(ch7.Inputs.build(), "fig7_14", "B"),
+        r"reading must be 'start', 'A', .* got 'B'",
+    ),
+    Case("rebuild.ch7.zeta_of.negative_constant", lambda p: ch7.zeta_of((1.0, -4.0)), r"needs finite b and c > 0"),
+    Case("rebuild.ch7.zeta_of.nan", lambda p: ch7.zeta_of((NAN, 4.0)), r"needs finite b and c > 0.*nan"),
+    Case("rebuild.ch7.zeta_of.wrong_length", lambda p: ch7.zeta_of((1.0,)), r"given as \(b, c\), got \(1.0,\)"),
+    Case(
+        "rebuild.ch7.quantity.unknown",
+        lambda p: ch7.quantity(ch7.Inputs.build(), "ch7.eq7_1.zeros"),
+        r"'ch7.eq7_1.zeros' is not a Chapter 7 surrogate ledger row; did you mean ch7.eq7_1.zero",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.rebuilt_sd.unknown",
+        lambda p: ch7.rebuilt_sd(ch7.Inputs.build(), "ch7.nope"),
+        r"not a Chapter 7 surrogate",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.tolerance.unknown",
+        lambda p: ch7.tolerance(ch7.Inputs.build(), "ch7.nope", 1.0),
+        r"not a Chapter 7",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.tolerance.zero_thesis_value",
+        lambda p: ch7.tolerance(ch7.Inputs.build(), "ch7.eq7_1.zero", 0.0),
+        r"finite non-zero thesis value, got 0.0",
+    ),
+    Case(
+        "rebuild.ch7.tolerance.nan",
+        lambda p: ch7.tolerance(ch7.Inputs.build(), "ch7.eq7_1.zero", NAN),
+        r"non-zero thesis value, got nan",
+    ),
+    Case(
+        "rebuild.ch7.cramer_rao_sd.unknown",
+        lambda p: ch7.cramer_rao_sd(ch7.Inputs.build(), "ch7.nope"),
+        r"not a Chapter 7",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.cramer_rao_sd.no_truth",
+        lambda p: ch7.cramer_rao_sd(ch7.Inputs.build(), "ch7.fig7_15.quad_s"),
+        r"has no true model of the fit's structure",
+    ),
+    Case(
+        "rebuild.ch7.true_value.no_truth",
+        lambda p: ch7.true_value(ch7.Inputs.build(), "ch7.fig7_15.quad_s"),
+        r"has no true model",
+    ),
+    Case(
+        "rebuild.ch7.identifiable_noise.unknown",
+        lambda p: ch7.identifiable_noise(ch7.Inputs.build(), "x"),
+        r"not a Chapter 7",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.identifiability.empty",
+        lambda p: ch7.identifiability(ch7.Inputs.build(), []),
+        r"needs a list of row ids",
+    ),
+    Case(
+        "rebuild.ch7.identifiability.string",
+        lambda p: ch7.identifiability(ch7.Inputs.build(), "ch7.eq7_3.zero"),
+        r"needs a list of row ids, got 'ch7.eq7_3.zero'",
+    ),
+    Case(
+        "rebuild.ch7.identifiability.unknown_row",
+        lambda p: ch7.identifiability(ch7.Inputs.build(), ["ch7.eq7_3.zeros"]),
+        r"'ch7.eq7_3.zeros' is not a Chapter 7 surrogate ledger row",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.rise_time_63.unstable",
+        lambda p: ch7.rise_time_63(control.tf([1.0], [1.0, -1.0])),
+        r"not asymptotically stable",
+    ),
+    Case(
+        "rebuild.ch7.rise_time_63.zero_gain",
+        lambda p: ch7.rise_time_63(control.tf([1.0, 0.0], [1.0, 1.0])),
+        r"static gain 0.0",
+    ),
+    Case(
+        "rebuild.ch7.rise_time_63.negative_t_max",
+        lambda p: ch7.rise_time_63(control.tf([1.0], [1.0, 1.0]), t_max=-1.0),
+        r"t_max must be positive and finite \(s\), got -1.0",
+    ),
+    Case(
+        "rebuild.ch7.rise_time_63.one_sample",
+        lambda p: ch7.rise_time_63(control.tf([1.0], [1.0, 1.0]), n=1),
+        r"n must be an integer of at least 2 samples, got 1",
+    ),
+    Case(
+        "rebuild.ch7.rise_time_63.too_slow",
+        lambda p: ch7.rise_time_63(control.tf([1.0], [100.0, 1.0]), t_max=1.0),
+        r"does not reach 63.2 % of 1 within 1.0 s",
+    ),
+    Case(
+        "rebuild.ch7.release_window.negative",
+        lambda p: ch7.release_window(ch7.Inputs.build(), -1),
+        r"release index .* got -1",
+    ),
+    Case(
+        "rebuild.ch7.release_prediction.index",
+        lambda p: ch7.release_prediction(ch7.Inputs.build(), 6),
+        r"release index .* got 6",
+    ),
+    Case(
+        "rebuild.ch7.release_ratio_sd.which",
+        lambda p: ch7.release_ratio_sd(ch7.Inputs.build(), "gain"),
+        r"'zeta' or 'wn', got 'gain'",
+    ),
+    Case(
+        "rebuild.ch7.cost_profile_real_pole.negative",
+        lambda p: ch7.cost_profile_real_pole(ch7.Inputs.build(), "height", (-5.0,)),
+        r"positive finite magnitudes \(rad/s\), got \(-5.0,\)",
+    ),
+    Case(
+        "rebuild.ch7.cost_profile_real_pole.empty",
+        lambda p: ch7.cost_profile_real_pole(ch7.Inputs.build(), "height", ()),
+        r"non-empty sequence of positive finite magnitudes",
+    ),
+    Case(
+        "rebuild.ch7.profile_table.trace",
+        lambda p: ch7.profile_table(ch7.Inputs.build(), "speed"),
+        r"no trace 'speed'",
+        KeyError,
+    ),
+    Case(
+        "rebuild.ch7.quadratic_3p3ft.reading",
+        lambda p: ch7.quadratic_3p3ft(ch7.Inputs.build(), "B"),
+        r"reading must be .* got 'B'",
+    ),
+    Case(
+        "rebuild.ch7.s_coefficient.negative",
+        lambda p: ch7.s_coefficient(-1.0),
+        r"lag_pole must be finite and >= 0 \(rad/s\), got -1.0",
+    ),
+    Case("rebuild.ch7.s_coefficient.nan", lambda p: ch7.s_coefficient(NAN), r"lag_pole .* got nan"),
+    Case(
+        "rebuild.ch7.pole_1000_effect.against",
+        lambda p: ch7.pole_1000_effect(ch7.Inputs.build(), "nothing"),
+        r"against must be one of \['flat_plate', 'dropped'\], got 'nothing'",
+    ),
+    Case(
+        "rebuild.ch7.loss_at.zero_frequency",
+        lambda p: ch7.loss_at(ch7.Inputs.build(), 0.0, c_mean=10.92, wn=26.0),
+        r"omega_e must be positive and finite \(rad/s\), got 0.0",
+    ),
+    Case(
+        "rebuild.ch7.loss_at.negative_frequency",
+        lambda p: ch7.loss_at(ch7.Inputs.build(), -1.0, c_mean=10.92, wn=26.0),
+        r"omega_e must be positive .* got -1.0",
+    ),
+    Case(
+        "rebuild.ch7.loss_at.zero_wn",
+        lambda p: ch7.loss_at(ch7.Inputs.build(), 15.0, c_mean=10.92, wn=0.0),
+        r"need wn > 0",
+    ),
+    Case(
+        "rebuild.ch7.zeta_ways.zero",
+        lambda p: ch7.zeta_ways(ch7.Inputs.build(), 0.0),
+        r"omega_e must be positive and finite",
+    ),
+    Case(
+        "rebuild.ch7.zeta_ways.nan",
+        lambda p: ch7.zeta_ways(ch7.Inputs.build(), NAN),
+        r"omega_e must be positive and finite",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -8,10 +8,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib import ledger
 from hoverlib.book import replication
@@ -266,3 +269,80 @@ def test_a_what_if_reaches_the_page_rows() -> None:
     rows = whatif.compare("ch08_future_design", lag_pole=20.0)
     moved = rows.index[rows["whatif_value"] != rows["default_value"]].tolist()
     assert "ch8.fig8_6.K_max" in moved and not any(r.startswith("ch8.t8_") for r in moved)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "rebuild.ch8.compare.unknown",
+        lambda p: ch8.compare(["ch8.nope"], ch8.Inputs.build()),
+        r"not in the ledger: \['ch8.nope'\]",
+        KeyError,
+    ),
+    Case("rebuild.ch8.printed_coefficients.beaufort_3", lambda p: ch8.printed_coefficients(3), r"no Beaufort 3 row"),
+    Case("rebuild.ch8.range_grid.zero", lambda p: ch8.range_grid(0.0), r"omega_max must be positive and finite"),
+    Case("rebuild.ch8.range_scan.criterion", lambda p: ch8.range_scan("x"), r"criterion must be one of"),
+    Case("rebuild.ch8.refit_table_8_1.reading", lambda p: ch8.refit_table_8_1("x"), r"reading must be 'table'"),
+    Case(
+        "rebuild.ch8.abs_d.zero_frequency",
+        lambda p: ch8.abs_d(ch8.Inputs.build(), [0.0]),
+        r"omega must be a non-empty array of finite",
+    ),
+    Case(
+        "rebuild.ch8.abs_d.nan",
+        lambda p: ch8.abs_d(ch8.Inputs.build(), [NAN]),
+        r"omega must be a non-empty array of finite",
+    ),
+    Case(
+        "rebuild.ch8.abs_d_tolerance.off_table",
+        lambda p: ch8.abs_d_tolerance(ch8.Inputs.build(), 3.0),
+        r"no row at omega = 3.0 rad/s",
+    ),
+    Case(
+        "rebuild.ch8.table_8_3_formulas.shapes",
+        lambda p: ch8.table_8_3_formulas([1.0, 2.0], [1.0], 0.001),
+        r"must be non-empty and of one shape",
+    ),
+    Case(
+        "rebuild.ch8.table_8_3_formulas.zero_plant",
+        lambda p: ch8.table_8_3_formulas([1.0], [0.0], 0.001),
+        r"\|P\| positive",
+    ),
+    Case(
+        "rebuild.ch8.table_8_3_formulas.negative_noise",
+        lambda p: ch8.table_8_3_formulas([1.0], [1.0], -0.001),
+        r"m2 .* must be finite and non-negative",
+    ),
+    Case(
+        "rebuild.ch8.fig_8_2_fit.source",
+        lambda p: ch8.fig_8_2_fit(ch8.Inputs.build(), "x"),
+        r"source must be 'printed' or 'rebuilt'",
+    ),
+    Case(
+        "rebuild.ch8.thesis_c.negative",
+        lambda p: ch8.thesis_c(ch8.Inputs.build(), -1.0),
+        r"gain K must be finite and non-negative",
+    ),
+    Case(
+        "rebuild.ch8.gain_study.one_gain",
+        lambda p: ch8.gain_study(ch8.Inputs.build(), 1),
+        r"n \(number of gains\) must be an integer",
+    ),
+    Case(
+        "rebuild.ch8.wiener_design.negative",
+        lambda p: ch8.wiener_design(ch8.Inputs.build(), -1.0),
+        r"lam .* non-negative",
+    ),
+    Case("rebuild.ch8.lqg_design.zero", lambda p: ch8.lqg_design(ch8.Inputs.build(), 0.0), r"LQG problem is singular"),
+    Case(
+        "rebuild.ch8.lqg_wiener_difference.none",
+        lambda p: ch8.lqg_wiener_difference(ch8.Inputs.build(), 0),
+        r"n \(number of frequencies\) must be a positive integer",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

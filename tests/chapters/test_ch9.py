@@ -9,8 +9,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from bad_input import NAN, UNSTABLE, Case, check
+from matplotlib.figure import Figure
 
 from hoverlib import ride, wiener
 from hoverlib.chapters import ch9
@@ -265,3 +269,113 @@ def test_a_what_if_reaches_the_page_rows_through_its_own_inputs() -> None:
     rows = whatif.compare("ch09_system_synthesis", noise_power=0.01)
     assert rows.loc["ch9.eq9_3.D_i.b4.wiener", "whatif_value"] != rows.loc["ch9.eq9_3.D_i.b4.wiener", "default_value"]
     assert rows.loc["ch9.eq9_3.D_i.b4.off", "whatif_value"] == rows.loc["ch9.eq9_3.D_i.b4.off", "default_value"]
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("rebuild.ch9.model.unknown", lambda p: ch9.model("on"), r"unknown case 'on'"),
+    Case("rebuild.ch9.wave_run.unknown", lambda p: ch9.wave_run(ch9.Inputs.build(), "x"), r"unknown case 'x'"),
+    Case(
+        "rebuild.ch9.transfer_chain.unknown",
+        lambda p: ch9.transfer_chain(ch9.Inputs.build(), "x"),
+        r"unknown case 'x'",
+    ),
+    Case("rebuild.ch9.sea_psd_hz.zero", lambda p: ch9.sea_psd_hz([0.0], 1.0), r"f_hz must be finite and positive"),
+    Case("rebuild.ch9.sea_psd_hz.zero_height", lambda p: ch9.sea_psd_hz([1.0], 0.0), r"h_w .* must be positive"),
+    Case("rebuild.ch9.cushion_average.nan", lambda p: ch9.cushion_average([NAN]), r"f_hz must be finite and positive"),
+    Case("rebuild.ch9.cushion_average.empty", lambda p: ch9.cushion_average([]), r"f_hz is empty"),
+    Case(
+        "rebuild.ch9.transmissibility.unstable",
+        lambda p: ch9.transmissibility(ch9.Inputs.build(), UNSTABLE, [1.0]),
+        r"sys_full is not stable",
+    ),
+    Case(
+        "rebuild.ch9.transmissibility.not_a_system",
+        lambda p: ch9.transmissibility(ch9.Inputs.build(), "G", [1.0]),
+        r"sys_full must be a SISO control.TransferFunction",
+    ),
+    Case(
+        "rebuild.ch9.full_scale_transmissibility.negative_frequency",
+        lambda p: ch9.full_scale_transmissibility(ch9.Inputs.build(), ch9.open_loop(), [-1.0]),
+        r"f_hz must be finite and positive",
+    ),
+    Case("rebuild.ch9.page_table.not_a_frame", lambda p: ch9.page_table([1.0]), r"df must be a pandas DataFrame"),
+    Case(
+        "rebuild.ch9.Fig91.plot_view",
+        lambda p: ch9.fig_9_1(ch9.Inputs.build()).plot("x"),
+        r"view must be 'model' or 'full'",
+    ),
+    Case(
+        "rebuild.ch9.draw_design_loop.part",
+        lambda p: ch9.draw_design_loop(Figure().add_subplot(), "c"),
+        r"part must be one of \('a', 'b'\)",
+    ),
+    Case(
+        "rebuild.ch9.ride_design.method",
+        lambda p: ch9.ride_design(ch9.Inputs.build(), "H2", 4),
+        r"method must be one of",
+    ),
+    Case(
+        "rebuild.ch9.ride_design.reading",
+        lambda p: ch9.ride_design(ch9.Inputs.build(), "Wiener", 4, "half scale"),
+        r"reading must be one of",
+    ),
+    Case(
+        "rebuild.ch9.ride_design.beaufort_12",
+        lambda p: ch9.ride_design(ch9.Inputs.build(), "Wiener", 12),
+        r"Table 8.1's Beaufort numbers",
+    ),
+    Case(
+        "rebuild.ch9.design_cases.beaufort_3",
+        lambda p: ch9.design_cases(ch9.Inputs.build(), 3),
+        r"Table 8.1's Beaufort numbers",
+    ),
+    Case(
+        "rebuild.ch9.noise_index.as_posed",
+        lambda p: ch9.noise_index(
+            ch9.Inputs.build(), ch9.ride_design(ch9.Inputs.build(), "Wiener", 4, "Chapter 8 as posed")
+        ),
+        r"no noise channel",
+    ),
+    Case(
+        "rebuild.ch9.noise_index.not_a_design",
+        lambda p: ch9.noise_index(ch9.Inputs.build(), "d"),
+        r"design must be a RideDesign",
+    ),
+    Case(
+        "rebuild.ch9.FanCurves.pc_which",
+        lambda p: ch9.fan_curves(ch9.Inputs.build()).pc(10.0, "x"),
+        r"which must be 'height' or 'gap'",
+    ),
+    Case(
+        "rebuild.ch9.FanCurves.pc_outside",
+        lambda p: ch9.fan_curves(ch9.Inputs.build()).pc(25.0),
+        r"alpha outside Table 5.1",
+    ),
+    Case(
+        "rebuild.ch9.FanCurves.pc_nan",
+        lambda p: ch9.fan_curves(ch9.Inputs.build()).pc(NAN),
+        r"alpha must be finite blade angles",
+    ),
+    Case(
+        "rebuild.ch9.fan_authority.zero_step",
+        lambda p: ch9.fan_authority(ch9.Inputs.build(), "height", 12.0, 0.0),
+        r"delta must be a positive, finite blade-angle step",
+    ),
+    Case(
+        "rebuild.ch9.fan_authority.nan_operating_point",
+        lambda p: ch9.fan_authority(ch9.Inputs.build(), "height", NAN, 5.0),
+        r"alpha_op must be a finite blade angle",
+    ),
+    Case(
+        "rebuild.ch9.operating_point_move.which",
+        lambda p: ch9.operating_point_move(ch9.Inputs.build(), "x"),
+        r"which must be 'height'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import sympy as sp
+from bad_input import NAN, Case, check
 
+from hoverlib.craft import compressible_heave
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.thesis import models
 
@@ -49,3 +53,74 @@ def test_froude_exponents() -> None:
 def test_compressible_heave_bad_input(call, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         call()
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "compressible_heave.wave_factors.zero_wavelength",
+        lambda p: compressible_heave.wave_factors(1.435, 0.722, 0.0),
+        r"wavelength_m must be finite and positive",
+    ),
+    Case(
+        "compressible_heave.wave_factors.nan",
+        lambda p: compressible_heave.wave_factors(NAN, 0.722, 3.05),
+        r"length_m must be finite and positive",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.shape",
+        lambda p: compressible_heave.physical_parameters([1.0, 2.0, 3.0], 1.039, 69.4),
+        r"four finite coefficients, got \[1.0, 2.0, 3.0\]",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.nan",
+        lambda p: compressible_heave.physical_parameters([1.0, NAN, 3.0, 4.0], 1.039, 69.4),
+        r"four finite coefficients",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.leading_zero",
+        lambda p: compressible_heave.physical_parameters([0.0, 2.0, 3.0, 4.0], 1.039, 69.4),
+        r"four finite coefficients",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.unstable",
+        lambda p: compressible_heave.physical_parameters([1.0, 1009.6, -10176.0, 576000.0], 1.039, 69.4),
+        r"the s and constant coefficients must be positive",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.text",
+        lambda p: compressible_heave.physical_parameters("abcd", 1.039, 69.4),
+        r"four finite coefficients, got 'abcd'",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.zero_area",
+        lambda p: compressible_heave.physical_parameters(models.C_7_10, 0.0, 69.4),
+        r"area_m2 must be finite and positive",
+    ),
+    Case(
+        "compressible_heave.physical_parameters.form",
+        lambda p: compressible_heave.physical_parameters(models.C_7_10, 1.039, 69.4, form="7.8"),
+        r"form must be 'F.1' or '7.9'",
+    ),
+    Case(
+        "compressible_heave.adiabatic_stiffness.zero_volume",
+        lambda p: compressible_heave.adiabatic_stiffness(0.0, 1780.0, 101325.0),
+        r"volume_m3 must be finite and positive",
+    ),
+    Case(
+        "compressible_heave.cushion_volume.nan",
+        lambda p: compressible_heave.cushion_volume(NAN, 1780.0, 101325.0),
+        r"c_b must be finite and positive",
+    ),
+    Case(
+        "compressible_heave.froude_exponents.not_bool",
+        lambda p: compressible_heave.froude_exponents("no"),
+        r"atmosphere_scaled must be True or False",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import control
 import pytest
+from bad_input import LUMP, NAN, Case, check
 
+from hoverlib.craft import lumped_parameter
 from hoverlib.craft import lumped_parameter as lp
 from hoverlib.thesis import models
 
@@ -123,3 +126,143 @@ def test_appendix_a_model_bad_input(kw: dict, match: str) -> None:
     args = {"reading": "absolute", "air_temperature_c": 15.0, "wall_compliance_ratio": 0.0} | kw
     with pytest.raises(ValueError, match=match):
         lp.appendix_a_model(args.pop("reading"), **args)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "lumped_parameter.inertance.nan", lambda p: lumped_parameter.inertance(NAN, 1.43, 0.087), r"rho must be finite"
+    ),
+    Case(
+        "lumped_parameter.inertance.zero_area",
+        lambda p: lumped_parameter.inertance(1.2, 1.43, 0.0),
+        r"area_m2 must be finite and positive",
+    ),
+    Case(
+        "lumped_parameter.capacitance.zero_volume",
+        lambda p: lumped_parameter.capacitance(0.0, 1.4e5),
+        r"volume_m3 must be finite and positive",
+    ),
+    Case(
+        "lumped_parameter.air_bulk_modulus.negative_atmosphere",
+        lambda p: lumped_parameter.air_bulk_modulus(1960.0, 1780.0, p_atm_pa=-1.0),
+        r"p_atm_pa must be non-negative",
+    ),
+    Case(
+        "lumped_parameter.air_bulk_modulus.nan",
+        lambda p: lumped_parameter.air_bulk_modulus(NAN, 1780.0, p_atm_pa=101325.0),
+        r"p_f_pa must be finite",
+    ),
+    Case(
+        "lumped_parameter.air_bulk_modulus.negative_result",
+        lambda p: lumped_parameter.air_bulk_modulus(-5.0, -5.0, p_atm_pa=0.0),
+        r"bulk modulus .* must be finite and positive, got -7",
+    ),
+    Case(
+        "lumped_parameter.effective_bulk_modulus.zero_wall",
+        lambda p: lumped_parameter.effective_bulk_modulus(1.4e5, 0.0),
+        r"beta_el_pa must be positive \(inf for rigid walls\)",
+    ),
+    Case(
+        "lumped_parameter.effective_bulk_modulus.nan_wall",
+        lambda p: lumped_parameter.effective_bulk_modulus(1.4e5, NAN),
+        r"beta_el_pa must be positive",
+    ),
+    Case(
+        "lumped_parameter.flow_resistance.empty",
+        lambda p: lumped_parameter.flow_resistance([], []),
+        r"empty: need at least one \(pressure drop, flow\) pair",
+    ),
+    Case(
+        "lumped_parameter.flow_resistance.shapes",
+        lambda p: lumped_parameter.flow_resistance([1.0, 2.0], [1.0]),
+        r"1-D of one length, got shapes \(2,\) and \(1,\)",
+    ),
+    Case(
+        "lumped_parameter.flow_resistance.2d",
+        lambda p: lumped_parameter.flow_resistance([[1.0]], [[1.0]]),
+        r"1-D of one length",
+    ),
+    Case("lumped_parameter.flow_resistance.nan", lambda p: lumped_parameter.flow_resistance([NAN], [1.0]), r"finite"),
+    Case(
+        "lumped_parameter.flow_resistance.text",
+        lambda p: lumped_parameter.flow_resistance(["a"], [1.0]),
+        r"arrays of numbers",
+    ),
+    Case(
+        "lumped_parameter.flow_resistance.zero_flow",
+        lambda p: lumped_parameter.flow_resistance([1.0], [0.0]),
+        r"every flow rate is zero",
+    ),
+    Case(
+        "lumped_parameter.rise_time.unstable",
+        lambda p: lumped_parameter.rise_time(control.tf([1.0], [1.0, -1.0])),
+        r"needs a stable system",
+    ),
+    Case(
+        "lumped_parameter.rise_time.marginal",
+        lambda p: lumped_parameter.rise_time(control.tf([1.0], [1.0, 0.0, 1.0])),
+        r"needs a stable system",
+    ),
+    Case(
+        "lumped_parameter.rise_time.non_proper",
+        lambda p: lumped_parameter.rise_time(control.tf([1.0, 2.0, 3.0], [1.0, 1.0])),
+        r"not proper",
+    ),
+    Case(
+        "lumped_parameter.rise_time.zero_gain",
+        lambda p: lumped_parameter.rise_time(control.tf([1.0, 0.0], [1.0, 1.0])),
+        r"static gain is 0",
+    ),
+    Case(
+        "lumped_parameter.rise_time.nan_coefficient",
+        lambda p: lumped_parameter.rise_time(control.tf([1.0], [1.0, NAN])),
+        r"non-finite \(NaN or infinite\) coefficients",
+    ),
+    Case(
+        "lumped_parameter.rise_time.mimo",
+        lambda p: lumped_parameter.rise_time(control.tf([[[1.0], [1.0]]], [[[1.0, 1.0], [1.0, 2.0]]])),
+        r"needs a SISO system",
+    ),
+    Case(
+        "lumped_parameter.rise_time.not_a_system",
+        lambda p: lumped_parameter.rise_time([1.0, 2.0]),
+        r"needs a python-control system, got list",
+    ),
+    Case(
+        "lumped_parameter.rise_time.fraction",
+        lambda p: lumped_parameter.rise_time(control.tf([1.0], [1.0, 1.0]), fraction=NAN),
+        r"fraction must lie in \(0, 1\)",
+    ),
+    Case(
+        "lumped_parameter.LumpedModel.negative",
+        lambda p: lumped_parameter.LumpedModel(R_h=-1.0, L_h=20.0, C_h=1e-6),
+        r"R_h must be finite and positive",
+    ),
+    Case(
+        "lumped_parameter.LumpedModel.nan",
+        lambda p: lumped_parameter.LumpedModel(R_h=2e3, L_h=NAN, C_h=1e-6),
+        r"L_h must be finite and positive",
+    ),
+    Case(
+        "lumped_parameter.lumped_model.negative_wall",
+        lambda p: lumped_parameter.lumped_model(**LUMP, beta_el_pa=-1.0),
+        r"beta_el_pa must be positive",
+    ),
+    Case(
+        "lumped_parameter.wall_modulus_for.nan",
+        lambda p: lumped_parameter.wall_modulus_for(NAN, **LUMP),
+        r"target_rise_time_s must be finite and positive",
+    ),
+    Case(
+        "lumped_parameter.wall_modulus_for.too_fast",
+        lambda p: lumped_parameter.wall_modulus_for(1e-6, **LUMP),
+        r"not slower than the rigid-wall model",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
+from bad_input import NAN, T51, Case, check
 
 from hoverlib.craft import static
 
@@ -179,3 +182,178 @@ def test_the_pooled_effective_area_is_the_slope_over_table_5_1() -> None:
 def test_bad_coefficients_are_refused(call, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         call()
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("static.orifice_velocity.nan", lambda p: static.orifice_velocity([0.5, NAN]), r"pressure drop contains NaN"),
+    Case(
+        "static.orifice_velocity.negative",
+        lambda p: static.orifice_velocity([0.5, -0.1]),
+        r"negative pressure drop at index \[1\]",
+    ),
+    Case(
+        "static.orifice_velocity.zero_density",
+        lambda p: static.orifice_velocity(0.5, rho=0.0),
+        r"air density must be positive",
+    ),
+    Case(
+        "static.orifice_velocity.nan_density",
+        lambda p: static.orifice_velocity(0.5, rho=NAN),
+        r"air density",
+    ),
+    Case(
+        "static.flow_rate.shapes",
+        lambda p: static.flow_rate([1.0, 2.0], [0.5], 0.01),
+        r"P_L has shape \(2,\) but P_c has shape \(1,\)",
+    ),
+    Case(
+        "static.flow_rate.negative_area",
+        lambda p: static.flow_rate(1.0, 0.5, -0.01),
+        r"orifice area A_o \(m\^2\) must be positive and finite, got -0.01",
+    ),
+    Case("static.flow_rate.zero_area", lambda p: static.flow_rate(1.0, 0.5, 0.0), r"orifice area .* got 0.0"),
+    Case("static.flow_rate.nan_area", lambda p: static.flow_rate(1.0, 0.5, NAN), r"orifice area .* got nan"),
+    Case(
+        "static.flow_rate.zero_c_d",
+        lambda p: static.flow_rate(1.0, 0.5, 0.01, c_d=0.0),
+        r"c_d|discharge",
+    ),
+    Case("static.fit_orifice_area.empty", lambda p: static.fit_orifice_area([], [], []), r"at least two cells"),
+    Case(
+        "static.fit_orifice_area.shapes",
+        lambda p: static.fit_orifice_area([1.0, 2.0], [0.5, 0.5], [0.1]),
+        r"must be 1-D of one length",
+    ),
+    Case(
+        "static.fit_orifice_area.2d",
+        lambda p: static.fit_orifice_area([[1.0, 2.0]], [[0.5, 0.5]], [[0.1, 0.2]]),
+        r"must be 1-D of one length",
+    ),
+    Case(
+        "static.fit_orifice_area.nan",
+        lambda p: static.fit_orifice_area([1.0, NAN], [0.5, 0.5], [0.1, 0.2]),
+        r"P_L contains NaN",
+    ),
+    Case(
+        "static.flow_rate_check.missing_column",
+        lambda p: static.flow_rate_check(T51.drop(columns="Q_m3_s"), 0.01),
+        r"lacks column\(s\) \['Q_m3_s'\]",
+    ),
+    Case("static.robust_orifice_fit.nan", lambda p: static.robust_orifice_fit(T51.assign(P_L_kPa=NAN)), r"NaN"),
+    Case(
+        "static.effective_area.too_few",
+        lambda p: static.effective_area([1.0, 2.0], [1.0, 2.0]),
+        r"at least three points",
+    ),
+    Case("static.effective_area.empty", lambda p: static.effective_area([], []), r"at least three points"),
+    Case(
+        "static.effective_area.shapes",
+        lambda p: static.effective_area([1.0, 2.0, 3.0], [1.0, 2.0]),
+        r"1-D of one length",
+    ),
+    Case(
+        "static.effective_area.nan",
+        lambda p: static.effective_area([1.0, 2.0, NAN], [1.0, 2.0, 3.0]),
+        r"P_c contains NaN",
+    ),
+    Case("static.cushion_perimeter.negative", lambda p: static.cushion_perimeter(-1.0, 0.7), r"must be positive"),
+    Case("static.cushion_perimeter.zero", lambda p: static.cushion_perimeter(1.4, 0.0), r"must be positive"),
+    Case(
+        "static.cushion_perimeter.nan",
+        lambda p: static.cushion_perimeter(NAN, 0.7),
+        r"cushion length \(m\) must be positive and finite, got nan",
+    ),
+    Case(
+        "static.hover_gap.zero_pressure",
+        lambda p: static.hover_gap([0.1], [0.0], 4.3),
+        r"cushion pressure must be positive",
+    ),
+    Case(
+        "static.hover_gap.negative_flow",
+        lambda p: static.hover_gap([-0.1], [1.0], 4.3),
+        r"flow rate must be non-negative",
+    ),
+    Case("static.hover_gap.shapes", lambda p: static.hover_gap([0.1, 0.2], [1.0], 4.3), r"Q has shape"),
+    Case(
+        "static.hover_gap.zero_perimeter",
+        lambda p: static.hover_gap([0.1], [1.0], 0.0),
+        r"cushion perimeter L_p \(m\) must be positive and finite, got 0.0",
+    ),
+    Case(
+        "static.hover_gap.negative_perimeter",
+        lambda p: static.hover_gap([0.1], [1.0], -4.3),
+        r"cushion perimeter L_p .* got -4.3",
+    ),
+    Case("static.hover_gap.nan_perimeter", lambda p: static.hover_gap([0.1], [1.0], NAN), r"perimeter .* got nan"),
+    Case(
+        "static.flow_rate_bounds.shapes",
+        lambda p: static.flow_rate_bounds([1.0, 2.0], [0.5], 0.024),
+        r"P_L has shape \(2,\) but P_c has shape \(1,\)",
+    ),
+    Case(
+        "static.flow_rate_bounds.decimals_shape",
+        lambda p: static.flow_rate_bounds([1.0, 2.0], [0.5, 0.5], 0.024, pressure_decimals=[2, 2, 2]),
+        r"pressure_decimals of shape \(3,\) does not match the pressures' \(2,\)",
+    ),
+    Case(
+        "static.flow_rate_bounds.negative_drop",
+        lambda p: static.flow_rate_bounds([1.0, 0.4], [0.5, 0.5], 0.024),
+        r"negative pressure drop P_L - P_c beyond the rounding at index \[1\]",
+    ),
+    Case(
+        "static.flow_rate_bounds.zero_area",
+        lambda p: static.flow_rate_bounds([1.0], [0.5], 0.0),
+        r"orifice area .* got 0.0",
+    ),
+    Case(
+        "static.flow_rate_check.nan_q",
+        lambda p: static.flow_rate_check(T51.assign(Q_m3_s=NAN), 0.024),
+        r"Q contains NaN",
+    ),
+    Case(
+        "static.robust_orifice_fit.missing_column",
+        lambda p: static.robust_orifice_fit(T51.drop(columns="P_L_kPa")),
+        r"lacks column\(s\) \['P_L_kPa'\]",
+    ),
+    Case(
+        "static.robust_orifice_fit.no_flow",
+        lambda p: static.robust_orifice_fit(T51.assign(P_L_kPa=T51.P_c_kPa)),
+        r"no cell has a positive pressure drop",
+    ),
+    Case(
+        "static.hover_gap.zero_c_do",
+        lambda p: static.hover_gap([0.1], [1.0], 4.3, c_do=0.0),
+        r"c_do|discharge",
+    ),
+    Case("static.PcMap.incomplete", lambda p: static.PcMap(T51.iloc[1:]), r"grid is incomplete"),
+    Case("static.PcMap.outside", lambda p: static.PcMap(T51)(25.0, 0.0), r"outside Table 5.1"),
+    Case("static.PcMap.nan", lambda p: static.PcMap(T51)(NAN, 0.0), r"alpha contains NaN"),
+    Case(
+        "static.PcMap.missing_column",
+        lambda p: static.PcMap(T51.drop(columns="P_c_kPa")),
+        r"lacks column\(s\) \['P_c_kPa'\]",
+    ),
+    Case("static.PcMap.nan_table", lambda p: static.PcMap(T51.assign(P_c_kPa=NAN)), r"P_c_kPa contains NaN"),
+    Case(
+        "static.PcMap.duplicate_cell",
+        lambda p: static.PcMap(pd.concat([T51, T51.iloc[:1]])),
+        r"lists the cell alpha = 0.* deg, h_n = 7.* cm twice",
+    ),
+    Case(
+        "static.PcMap.height_for_nan",
+        lambda p: static.PcMap(T51).height_for(10.0, NAN),
+        r"P_c contains NaN",
+    ),
+    Case(
+        "static.PcMap.height_for_unreachable",
+        lambda p: static.PcMap(T51).height_for(10.0, 9.0),
+        r"no height in Table 5.1 gives P_c = 9.0",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

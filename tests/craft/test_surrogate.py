@@ -132,7 +132,7 @@ def test_hold_is_the_experiments_input_hold() -> None:
         (lambda: S.normalised(S.control.tf([1.0], [1.0, 0.0])), "normalise"),
     ],
 )
-def test_bad_arguments(call, match) -> None:
+def test_bad_input_names_the_problem(call, match) -> None:
     with pytest.raises(ValueError, match=match):
         call()
 

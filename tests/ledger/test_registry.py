@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import ClassVar
 
 import pytest
+from bad_input import Case, check
 
 from hoverlib import ledger
 from hoverlib.chapters import ch4, ch5
@@ -68,3 +70,21 @@ def test_card_judges_as_the_scorecard_does() -> None:
     card, failures = ch5.LEDGER.card()
     assert not failures
     assert card.equals(replication.scorecard(ch5.LEDGER.ids()))
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("registry.register.foreign", lambda p: ch5.LEDGER.register("ch4.x", lambda i: 1.0), r"does not belong"),
+    Case("registry.rebuild.unknown", lambda p: ch5.LEDGER.rebuild("ch5.nope"), r"no rebuild function", KeyError),
+    Case("registry.rebuild.inputs", lambda p: ch5.LEDGER.rebuild("ch5.eq5_1.A_o", {"c_d": 0.5}), r"Inputs", TypeError),
+    Case("registry.compare.foreign", lambda p: ch5.compare(["ch4.conv.hull_length"]), r"not rows of page", KeyError),
+    Case("registry.card.unknown", lambda p: ch5.LEDGER.card(["ch5.nope"]), r"not in the ledger", KeyError),
+    Case("registry.chapter.unknown", lambda p: ledger.chapter("ch99"), r"no page registers .* 'ch99'", KeyError),
+    Case("registry.page_prefix.stem", lambda p: ledger.page_prefix("scorecard"), r"not a chapter"),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

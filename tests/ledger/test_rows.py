@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from bad_input import Case, check, ledger_copy
 
 from hoverlib import ledger
 
@@ -126,3 +127,46 @@ def test_check_row_nan_never_passes() -> None:
     assert not ledger.check_row(_row("reproduced"), float("nan")).ok
     assert not ledger.check_row(_row("misprint"), float("nan")).ok
     assert not ledger.check_row(_row("rebuilt only", thesis=""), float("nan")).ok
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "ledger.load_ledger.missing_column",
+        lambda p: ledger.load_ledger(ledger_copy(p, lambda d: d.drop(columns="status"))),
+        r"missing column\(s\) \['status'\]",
+    ),
+    Case(
+        "ledger.load_ledger.duplicate_id",
+        lambda p: ledger.load_ledger(ledger_copy(p, lambda d: pd.concat([d, d.iloc[:1]]))),
+        r"duplicate id",
+    ),
+    Case(
+        "ledger.load_ledger.unknown_status",
+        lambda p: ledger.load_ledger(ledger_copy(p, lambda d: d.assign(status="fine"))),
+        r"status 'fine' is not one of",
+    ),
+    Case(
+        "ledger.load_ledger.nan_value",
+        lambda p: ledger.load_ledger(ledger_copy(p, lambda d: d.assign(thesis_value="nan"))),
+        r"column 'thesis_value' is not finite",
+    ),
+    Case(
+        "ledger.load_ledger.text_value",
+        lambda p: ledger.load_ledger(ledger_copy(p, lambda d: d.assign(thesis_value="abc"))),
+        r"column 'thesis_value' = 'abc' is not a number",
+    ),
+    Case(
+        "ledger.load_ledger.negative_tolerance",
+        lambda p: ledger.load_ledger(
+            ledger_copy(p, lambda d: d.assign(rel_tol=d.rel_tol.where(d.rel_tol == "", "-0.1")))
+        ),
+        r"column 'rel_tol' is negative",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from bad_input import Case, check, csv_copy, with_cell
 
 from hoverlib import tables
 from hoverlib.tables import DataValidationError
@@ -357,3 +358,90 @@ def test_constants_duplicate_and_bad_name(tmp_path: Path) -> None:
     nan = defect(tmp_path, "constants.csv", lambda ls: ls + ["new_one,NaN,-,§5.1.2,"])
     raises_naming(lambda: data.load_constants(nan), "(name=new_one)", "column value",
                   "'NaN' is not a number")
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "data.table_5_1.empty_file",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: [])),
+        r"file is empty",
+    ),
+    Case(
+        "data.table_5_1.header_only",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: L[:1])),
+        r"expected 60 data rows",
+    ),
+    Case(
+        "data.table_5_1.nan_cell",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: with_cell(L, 3, 5, "nan"))),
+        r"line 4 .*column Q_m3_s: 'nan' is not a number",
+    ),
+    Case(
+        "data.table_5_1.text_cell",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: with_cell(L, 2, 2, "abc"))),
+        r"column P_f_kPa: 'abc' is not a number",
+    ),
+    Case(
+        "data.table_5_1.empty_cell",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: with_cell(L, 2, 4, ""))),
+        r"column P_c_kPa: empty cell",
+    ),
+    Case(
+        "data.table_5_1.negative_flow",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: with_cell(L, 2, 5, "-0.1"))),
+        r"column Q_m3_s: -0.1 m\^3/s is below the minimum",
+    ),
+    Case(
+        "data.table_5_1.wrong_shape_row",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: L[:2] + [L[2] + ",9"] + L[3:])),
+        r"line 3, column \(all\): expected 7 fields, found 8",
+    ),
+    Case(
+        "data.table_5_1.missing_column",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: [",".join(x.split(",")[:-1]) for x in L])),
+        r"column L_kN: missing from the header",
+    ),
+    Case(
+        "data.table_5_1.duplicate_key",
+        lambda p: data.load_table_5_1(csv_copy(p, "table_5_1.csv", lambda L: L[:2] + [L[1]] + L[3:])),
+        r"duplicate key",
+    ),
+    Case(
+        "data.table_8_2.zero_frequency",
+        lambda p: data.load_table_8_2(csv_copy(p, "table_8_2.csv", lambda L: with_cell(L, 1, 0, "0"))),
+        r"column omega_rad_s: 0 rad/s must be greater than 0",
+    ),
+    Case(
+        "data.table_8_2.negative_frequency",
+        lambda p: data.load_table_8_2(csv_copy(p, "table_8_2.csv", lambda L: with_cell(L, 1, 0, "-0.1"))),
+        r"column omega_rad_s: -0.1 rad/s must be greater than 0",
+    ),
+    Case(
+        "data.table_8_1.zero_wave_height",
+        lambda p: data.load_table_8_1(csv_copy(p, "table_8_1.csv", lambda L: with_cell(L, 1, 1, "0"))),
+        r"column wave_height_m: 0 m must be greater than 0",
+    ),
+    Case(
+        "data.table_8_1.negative_wave_height",
+        lambda p: data.load_table_8_1(csv_copy(p, "table_8_1.csv", lambda L: with_cell(L, 1, 1, "-1.1"))),
+        r"column wave_height_m: -1.1 m must be greater than 0",
+    ),
+    Case(
+        "data.load_printed.unknown_table",
+        lambda p: data.load_printed("table_9_9"),
+        r"unknown table 'table_9_9'",
+        KeyError,
+    ),
+    Case(
+        "data.constants.duplicate_name",
+        lambda p: data.load_constants(csv_copy(p, "constants.csv", lambda L: L + [L[1]])),
+        r"duplicate key",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.thesis import models
 
@@ -55,3 +58,24 @@ def test_g_ch_section_7_1_6() -> None:
     z, w = models.zeta_wn(models.G_ch().den[0][0])
     assert (z, w) == pytest.approx((0.7, 75.0))
     assert models.G_ch().dcgain() == pytest.approx(1.0)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("models.zeta_wn.wrong_length", lambda p: models.zeta_wn([1.0, 2.0]), r"quadratic .* 3 coefficients"),
+    Case(
+        "models.zeta_wn.unstable_constant",
+        lambda p: models.zeta_wn([1.0, 2.0, -3.0]),
+        r"not a stable monic second-order factor",
+    ),
+    Case("models.zeta_wn.nan", lambda p: models.zeta_wn([1.0, NAN, 4.0]), r"not finite"),
+    Case("models.G_ch.zero_wn", lambda p: models.G_ch(wn=0.0), r"wn must be positive"),
+    Case("models.G_ch.negative_zeta", lambda p: models.G_ch(zeta=-0.1), r"zeta must be .*non-negative"),
+    Case("models.G_ch.nan", lambda p: models.G_ch(wn=NAN), r"wn must be positive and finite"),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import functools
 from dataclasses import FrozenInstanceError, dataclass
+from pathlib import Path
 from typing import ClassVar
 
 import pytest
+from bad_input import NAN, Case, check
 
-from hoverlib.thesis import constants
+from hoverlib.thesis import constants, parameters
 from hoverlib.thesis import parameters as P
 
 
@@ -210,3 +212,28 @@ def test_every_registry_notebook_is_a_page_of_the_book() -> None:
 
     missing = [nb for nb in P.notebooks() if not any((BOOK / f"{nb}{ext}").exists() for ext in (".ipynb", ".md"))]
     assert not missing, f"data/parameters.csv names notebooks that are not pages of book/: {missing}"
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("parameters.spec.unknown", lambda p: parameters.spec("c_dd"), r"c_dd", KeyError),
+    Case("parameters.check.out_of_range", lambda p: parameters.check("ch05_static_measurements", c_d=5.0), r"c_d"),
+    Case("parameters.check.nan", lambda p: parameters.check("ch05_static_measurements", c_d=NAN), r"not finite"),
+    Case(
+        "parameters.check.text",
+        lambda p: parameters.check("ch05_static_measurements", c_d="half"),
+        r"expected a number",
+    ),
+    Case(
+        "parameters.defaults.unknown_notebook",
+        lambda p: parameters.defaults("ch99"),
+        r"no parameters declared for notebook 'ch99'",
+        KeyError,
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import control
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.craft import heave
 
@@ -185,3 +188,83 @@ def test_nonlinear_heave_bad_loop_input(kw: dict, match: str) -> None:
 def test_height_loss_bad_input(func, args, kw, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         func(*args, **kw)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "heave.damping_factor.zero_wn",
+        lambda p: heave.damping_factor(0.2, 0.0),
+        r"wn",
+    ),
+    Case(
+        "heave.nonlinear_heave.one_sample",
+        lambda p: heave.nonlinear_heave(np.array([0.0]), 0.01, wn=26.0, c_rise=5.0, c_drop=10.0),
+        r"1-D increasing array of at least two samples",
+    ),
+    Case(
+        "heave.nonlinear_heave.zero_wn",
+        lambda p: heave.nonlinear_heave(np.linspace(0, 1, 11), 0.01, wn=0.0, c_rise=5.0, c_drop=10.0),
+        r"need wn > 0",
+    ),
+    Case(
+        "heave.damping_factor.negative_zeta",
+        lambda p: heave.damping_factor(-0.2, 26.0),
+        r"zeta must be finite and non-negative",
+    ),
+    Case("heave.damping_factor.nan_wn", lambda p: heave.damping_factor(0.2, NAN), r"wn must be finite and positive"),
+    Case(
+        "heave.nonlinear_heave.nan_time",
+        lambda p: heave.nonlinear_heave(np.array([0.0, NAN, 1.0]), 0.01, wn=26.0, c_rise=5.0, c_drop=10.0),
+        r"t must be a 1-D increasing array .* all finite",
+    ),
+    Case(
+        "heave.nonlinear_heave.nan_x0",
+        lambda p: heave.nonlinear_heave(np.linspace(0, 1, 11), NAN, wn=26.0, c_rise=5.0, c_drop=10.0),
+        r"initial state x0 must be finite",
+    ),
+    Case(
+        "heave.nonlinear_heave.forcing",
+        lambda p: heave.nonlinear_heave(np.linspace(0, 1, 11), 0.01, wn=26.0, c_rise=5.0, c_drop=10.0, forcing=3.0),
+        r"forcing must be a callable",
+    ),
+    Case(
+        "heave.nonlinear_heave.negative_damping",
+        lambda p: heave.nonlinear_heave(np.linspace(0, 1, 11), 0.01, wn=26.0, c_rise=-5.0, c_drop=10.0),
+        r"non-negative damping",
+    ),
+    Case(
+        "heave.relative_motion.zero_frequency",
+        lambda p: heave.relative_motion([0.0], wn=26.0, c=10.0),
+        r"omega_e must be positive and finite",
+    ),
+    Case("heave.relative_motion.empty", lambda p: heave.relative_motion([], wn=26.0, c=10.0), r"omega_e is empty"),
+    Case(
+        "heave.height_loss_harmonic.negative_amplitude",
+        lambda p: heave.height_loss_harmonic([10.0], wn=26.0, c_rise=5.0, c_drop=10.0, amplitude=-1.0),
+        r"amplitude must be positive and finite",
+    ),
+    Case(
+        "heave.height_loss.zero_frequency",
+        lambda p: heave.height_loss(0.0, wn=26.0, c_rise=5.0, c_drop=10.0),
+        r"omega_e must be positive and finite",
+    ),
+    Case(
+        "heave.height_loss.samples",
+        lambda p: heave.height_loss(10.0, wn=26.0, c_rise=5.0, c_drop=10.0, samples_per_period=0),
+        r"samples_per_period must be an integer >= 8",
+    ),
+    Case("heave.damping_pair.ratio", lambda p: heave.damping_pair(0.5), r"must be at least 1, got 0.5"),
+    Case("heave.damping_pair.nan", lambda p: heave.damping_pair(NAN), r"must be at least 1, got nan"),
+    Case(
+        "heave.damping_pair.negative_mean",
+        lambda p: heave.damping_pair(2.0, -1.0),
+        r"c_mean must be positive and finite \(1/s\), got -1.0",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import control
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.craft import heave
 from hoverlib.thesis import models
@@ -61,3 +64,51 @@ def test_bad_polynomials_raise() -> None:
         heave.flat_plate_heave([1, -1, 4])
     with pytest.raises(ValueError, match="expected 4"):
         heave.third_order_heave([1, 2, 3])
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case("heave.heave_numerator.degree", lambda p: heave.heave_numerator([1.0]), r"degree >= 2"),
+    Case(
+        "heave.heave_numerator.leading_zero",
+        lambda p: heave.heave_numerator([0.0, 1.0, 2.0]),
+        r"zero leading coefficient",
+    ),
+    Case(
+        "heave.heave_numerator.unstable", lambda p: heave.heave_numerator([1.0, 2.0, -3.0]), r"non-positive last terms"
+    ),
+    Case(
+        "heave.heave_numerator.nan",
+        lambda p: heave.heave_numerator([1.0, NAN, 4.0]),
+        r"NaN|finite",
+    ),
+    Case(
+        "heave.third_order_heave.shape", lambda p: heave.third_order_heave([1.0, 2.0, 3.0]), r"expected 4 coefficients"
+    ),
+    Case(
+        "heave.flat_plate_heave.unstable",
+        lambda p: heave.flat_plate_heave([1.0, -1.0, 4.0]),
+        r"closed right half-plane",
+    ),
+    Case(
+        "heave.third_order_heave.nan",
+        lambda p: heave.third_order_heave([1.0, NAN, 576.0, 1000.0]),
+        r"Eq 7.9 denominator: .* NaN or infinite coefficient",
+    ),
+    Case(
+        "heave.flat_plate_plant.nan",
+        lambda p: heave.flat_plate_plant([1.0, NAN, 676.0]),
+        r"NaN or infinite coefficient",
+    ),
+    Case(
+        "heave.wave_acceleration.unstable",
+        lambda p: heave.wave_acceleration([1.0, -1.0, 4.0]),
+        r"root in the closed right half-plane",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import control
 import numpy as np
 import pytest
+from bad_input import DISCRETE, NAN, Case, check
+from matplotlib.figure import Figure
 
 from hoverlib.craft import heave
 from hoverlib.thesis import models
@@ -236,3 +240,71 @@ def test_loop_transfer_and_poles_bad_input(kw: dict, match: str) -> None:
 def test_nearest_gain_bad_input(target, kw: dict, match: str) -> None:
     with pytest.raises(ValueError, match=match):
         heave.nearest_gain(P, target, **kw)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "heave.closed_loop.zero_lag",
+        lambda p: heave.closed_loop(heave.flat_plate_plant(), gain=1.0, lag_pole=0.0),
+        r"lag_pole must be positive and finite",
+    ),
+    Case(
+        "heave.closed_loop.nan_gain",
+        lambda p: heave.closed_loop(heave.flat_plate_plant(), gain=NAN),
+        r"gain must be finite",
+    ),
+    Case(
+        "heave.closed_loop.feedback",
+        lambda p: heave.closed_loop(heave.flat_plate_plant(), gain=1.0, feedback="jerk"),
+        r"feedback must be one of",
+    ),
+    Case(
+        "heave.loop_transfer.discrete",
+        lambda p: heave.loop_transfer(DISCRETE),
+        r"plant must be continuous-time",
+    ),
+    Case(
+        "heave.loop_transfer.not_a_system",
+        lambda p: heave.loop_transfer("P"),
+        r"plant must be a control.TransferFunction or control.StateSpace",
+    ),
+    Case(
+        "heave.closed_loop_poles.nan_gain",
+        lambda p: heave.closed_loop_poles(heave.flat_plate_plant(), gain=NAN),
+        r"gain must be finite",
+    ),
+    Case(
+        "heave.nearest_gain.nan_target",
+        lambda p: heave.nearest_gain(heave.flat_plate_plant(), [NAN, -1.0]),
+        r"target_poles must be a non-empty 1-D array of finite poles",
+    ),
+    Case(
+        "heave.nearest_gain.empty_target",
+        lambda p: heave.nearest_gain(heave.flat_plate_plant(), []),
+        r"target_poles must be a non-empty",
+    ),
+    Case(
+        "heave.nearest_gain.text_target",
+        lambda p: heave.nearest_gain(heave.flat_plate_plant(), ["a"]),
+        r"target_poles must be numbers",
+    ),
+    Case(
+        "heave.nearest_gain.gain_range",
+        lambda p: heave.nearest_gain(heave.flat_plate_plant(), [-10.0], gain_range=(10.0, 1.0)),
+        r"gain_range must be finite with 0 <= low < high",
+    ),
+    Case(
+        "heave.NearestGain.plot_nan_gains",
+        lambda p: heave.nearest_gain(heave.flat_plate_plant(), [-10.0, -7 + 17j, -7 - 17j], lag_pole=10.0).plot(
+            ax=Figure().add_subplot(), gains=np.array([NAN])
+        ),
+        r"gains must be a non-empty 1-D array of finite gains",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from bad_input import NAN, Case, check
 
 from hoverlib.craft import heave
 from hoverlib.thesis import models
@@ -50,3 +53,25 @@ def test_acceleration_at_lag_holds_its_lag_and_real_pole_is_the_matched_one() ->
 def test_pair_zeta_wn_reads_the_pair() -> None:
     z, w = heave.pair_zeta_wn(np.roots([1.0, 14.0, 380.0]))
     assert (z, w) == pytest.approx((14 / (2 * 380**0.5), 380**0.5), rel=1e-12)
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "heave.pair_zeta_wn.real",
+        lambda p: heave.pair_zeta_wn(np.array([-1.0, -2.0, -3.0])),
+        r"no complex pair among",
+    ),
+    Case("heave.pair_zeta_wn.empty", lambda p: heave.pair_zeta_wn(np.array([])), r"non-empty array"),
+    Case(
+        "heave.pair_zeta_wn.nan",
+        lambda p: heave.pair_zeta_wn(np.array([complex(NAN, 1.0), complex(NAN, -1.0)])),
+        r"non-empty array of finite numbers",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)

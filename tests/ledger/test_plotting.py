@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import matplotlib
 
@@ -10,6 +11,7 @@ matplotlib.use("Agg")
 
 import IPython.display
 import pytest
+from bad_input import Case, check, fig_lines, fig_titled
 from matplotlib.figure import Figure
 
 from hoverlib.book import scope
@@ -63,3 +65,48 @@ def test_surrogate_and_diagram_captions() -> None:
 
 def test_greyscale_lines_with_distinct_markers_pass() -> None:
     assert plotting.greyscale_problems(_fig()) == []
+
+
+# --------------------------------------------------------------------------- bad input: an error that names the problem
+
+BAD_INPUT = [
+    Case(
+        "plotting.thesis_figure.bad_number", lambda p: plotting.caption_text("7", "x", "surrogate"), r"not like '7.12'"
+    ),
+    Case(
+        "plotting.thesis_figure.bad_evidence",
+        lambda p: plotting.caption_text("7.12", "x", "measured"),
+        r"evidence 'measured'",
+    ),
+    Case(
+        "plotting.thesis_figure.empty_title",
+        lambda p: plotting.caption_text("7.12", " ", "surrogate"),
+        r"needs a title",
+    ),
+    Case(
+        "plotting.figure.not_a_figure",
+        lambda p: plotting.figure("fig", "caption", name="fig-x"),
+        r"expected a matplotlib Figure",
+    ),
+    Case("plotting.figure.no_axes", lambda p: plotting.figure(Figure(), "caption", name="fig-x"), r"no axes"),
+    Case(
+        "plotting.figure.title_names_figure",
+        lambda p: plotting.figure(fig_titled("Fig. 7.12 rebuilt"), "c", name="fig-x"),
+        r"names a thesis figure: put it in the caption",
+    ),
+    Case(
+        "plotting.figure.hue_only",
+        lambda p: plotting.figure(fig_lines(["C0", "C3"]), "c", name="fig-x"),
+        r"differ only in hue",
+    ),
+    Case(
+        "plotting.figure.bad_label",
+        lambda p: plotting.figure(fig_lines(["k"]), "c", name="Fig 7.12"),
+        r"figure label 'Fig 7.12'",
+    ),
+]
+
+
+@pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
+def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
+    check(case, tmp_path)
