@@ -13,7 +13,7 @@ import nbformat
 import pytest
 
 from hoverlib.book.whatif import book_dir, chapter_notebooks
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis import parameters as params
 
 BOOK = book_dir()
 
@@ -37,9 +37,10 @@ def test_there_are_chapter_notebooks() -> None:
 
 @pytest.mark.parametrize("stem", NOTEBOOKS)
 def test_each_notebook_has_one_parameters_cell_and_registry_rows(stem: str) -> None:
-    assert stem in P.notebooks(), (
+    assert stem in params.notebooks(), (
         f"book/{stem}.ipynb has no rows in data/parameters.csv: declare its inputs there (name, unit, thesis value, "
-        f"range; CONTRIBUTING.md 'Parameters'), then paste P.cell_source({stem!r}) into one cell tagged 'parameters'"
+        f"range; CONTRIBUTING.md 'Parameters'), then paste parameters.cell_source({stem!r}) into one cell "
+        "tagged 'parameters'"
     )
     tagged = _tagged(stem)
     assert len(tagged) == 1, f"book/{stem}.ipynb has {len(tagged)} cells tagged 'parameters'; it needs exactly one"
@@ -47,21 +48,21 @@ def test_each_notebook_has_one_parameters_cell_and_registry_rows(stem: str) -> N
 
 
 def _with_parameters() -> list[str]:
-    return [nb for nb in NOTEBOOKS if nb in P.notebooks() and len(_tagged(nb)) == 1]
+    return [nb for nb in NOTEBOOKS if nb in params.notebooks() and len(_tagged(nb)) == 1]
 
 
 @pytest.mark.parametrize("stem", _with_parameters())
 def test_the_parameters_cell_is_the_registry(stem: str) -> None:
     cell = _cells(stem)[_tagged(stem)[0]]
-    hint = f"expected (P.cell_source({stem!r})):\n{P.cell_source(stem)}"
-    assigned = P.read_cell(cell.source)
-    declared = P.defaults(stem)
+    hint = f"expected (params.cell_source({stem!r})):\n{params.cell_source(stem)}"
+    assigned = params.read_cell(cell.source)
+    declared = params.defaults(stem)
     assert set(assigned) == set(declared), (
         f"book/{stem}.ipynb parameters cell assigns {sorted(assigned)}, "
         f"the registry declares {sorted(declared)}; {hint}"
     )
     for name, (value, comment) in assigned.items():
-        p = P.spec(name)
+        p = params.spec(name)
         assert type(value) is type(p.default) and value == p.default, (
             f"book/{stem}.ipynb: {name} = {value!r}, but its registry default is {p.default!r}; {hint}"
         )
@@ -69,7 +70,7 @@ def test_the_parameters_cell_is_the_registry(stem: str) -> None:
             assert ok, f"book/{stem}.ipynb: the comment of {name} does not give its {what}; {hint}"
 
 
-def _comment_gives(p: P.Parameter, comment: str) -> dict[str, bool]:
+def _comment_gives(p: params.Parameter, comment: str) -> dict[str, bool]:
     """Whether a parameters-cell comment gives the unit, the thesis value and the range of ``p``.
 
     The unit as ``[unit]``; the thesis value as its first number (or "not ..."
@@ -101,7 +102,7 @@ def test_a_later_cell_builds_the_page_inputs(stem: str) -> None:
         "(<page>.Inputs.build(name=name, ...)), so its functions would not see a changed value"
     )
     passed = set(re.findall(r"(\w+)\s*=\s*(\w+)", m.group(1)))
-    missing = [n for n in P.names(stem) if (n, n) not in passed]
+    missing = [n for n in params.names(stem) if (n, n) not in passed]
     assert not missing, f"book/{stem}.ipynb: Inputs.build(...) does not pass {missing} from the parameters cell"
 
 
@@ -134,7 +135,7 @@ def test_no_other_cell_hard_codes_a_parameter(stem: str) -> None:
     Round values (0.5, 5.0, 10) are left out: they are as likely a grid or a
     plot setting as a copy of a parameter.
     """
-    values = {(type(v), v): n for n, v in P.defaults(stem).items() if _distinctive(v)}
+    values = {(type(v), v): n for n, v in params.defaults(stem).items() if _distinctive(v)}
     tagged = _tagged(stem)[0]
     found = []
     for i, c in enumerate(_cells(stem)):
@@ -162,6 +163,6 @@ def test_the_hard_code_check_sees_arguments_but_not_styling() -> None:
 
 
 def test_the_comment_check() -> None:
-    p = P.spec("c_d")
-    assert all(_comment_gives(p, P.comment("c_d")).values())
+    p = params.spec("c_d")
+    assert all(_comment_gives(p, params.comment("c_d")).values())
     assert _comment_gives(p, "discharge coefficient") == {"unit": False, "thesis value": False, "range": False}

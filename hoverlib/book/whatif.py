@@ -33,7 +33,6 @@ import argparse
 import difflib
 import math
 import os
-import re
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -44,7 +43,7 @@ import pandas as pd
 
 from hoverlib.ledger import page_prefix, page_rows
 from hoverlib.ledger.report import format_card
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis import parameters as params
 
 __all__ = [
     "repository",
@@ -85,12 +84,19 @@ def book_dir() -> Path:
     """The ``book/`` folder of :func:`repository`."""
     return repository() / "book"
 
-_STEM = re.compile(r"^(?:ch(?P<ch>\d+)|app(?P<app>[A-Z]))_\w+$")
 
 
 def chapter_notebooks() -> list[str]:
     """Stems of the chapter and appendix notebooks in ``book/`` (``ch05_...``, ``appD_...``), sorted."""
-    return sorted(p.stem for p in book_dir().glob("*.ipynb") if _STEM.match(p.stem))
+    return sorted(p.stem for p in book_dir().glob("*.ipynb") if _is_page(p.stem))
+
+
+def _is_page(stem: str) -> bool:
+    try:
+        page_prefix(stem)
+    except ValueError:
+        return False
+    return True
 
 
 def notebook_path(notebook: str) -> Path:
@@ -127,7 +133,7 @@ def parse_assignments(notebook: str, assignments: Sequence[str]) -> dict[str, An
         For a token that is not ``name=value``, a name given twice, a value
         of the wrong type or outside its physical range.
     """
-    declared = P.names(notebook)
+    declared = params.names(notebook)
     if not declared:
         raise KeyError(f"no parameters declared for notebook {notebook!r} in data/parameters.csv")
     out: dict[str, Any] = {}
@@ -141,10 +147,10 @@ def parse_assignments(notebook: str, assignments: Sequence[str]) -> dict[str, An
         if name not in declared:
             close = difflib.get_close_matches(name, declared, n=3, cutoff=0.5)
             hint = f"did you mean {', '.join(map(repr, close))}?" if close else f"known: {', '.join(declared)}"
-            other = P.spec(name).notebooks if name in P.names() else ()
+            other = params.spec(name).notebooks if name in params.names() else ()
             elsewhere = f" ({name!r} is a parameter of {', '.join(other)})" if other else ""
             raise KeyError(f"unknown parameter {name!r} for notebook {notebook!r}{elsewhere}; {hint}")
-        out[name] = P.parse(name, text)
+        out[name] = params.parse(name, text)
     return out
 
 
@@ -217,7 +223,7 @@ def compare(notebook: str, **values: Any) -> pd.DataFrame:
     from hoverlib.book.replication import page_of
 
     notebook = notebook_path(notebook).stem
-    values = P.check(notebook, **values)
+    values = params.check(notebook, **values)
     ids = ledger_ids(notebook)
     columns = ["unit", "thesis", "default", "what-if", "default_value", "whatif_value", "status", "what-if status"]
     if not ids:
@@ -351,7 +357,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     try:
         if args.list:
-            print(P.markdown(notebook_path(args.notebook).stem))
+            print(params.markdown(notebook_path(args.notebook).stem))
             return 0
         result = run(args.notebook, args.assignments, args.out, execute_notebook=not args.no_execute)
     except (KeyError, ValueError) as exc:

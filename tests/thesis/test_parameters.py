@@ -11,17 +11,17 @@ import pytest
 from bad_input import NAN, Case, check
 
 from hoverlib.thesis import constants, parameters
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis import parameters as params
 
 
 def test_defaults_come_from_the_linked_constants() -> None:
-    d = P.defaults("ch05_static_measurements")
+    d = params.defaults("ch05_static_measurements")
     assert d["c_d"] == constants.get("C_D") == 0.5
-    assert P.spec("rho").unit == constants.unit("rho_air_kg_m3")
+    assert params.spec("rho").unit == constants.unit("rho_air_kg_m3")
 
 
 @dataclass(frozen=True)
-class Ch5(P.Inputs):
+class Ch5(params.Inputs):
     NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
     c_d: float
     rho: float
@@ -32,7 +32,7 @@ class Ch5(P.Inputs):
 
 def test_inputs_are_built_from_the_registry_and_validated() -> None:
     base = Ch5.build()
-    assert base.values() == P.defaults("ch05_static_measurements")
+    assert base.values() == params.defaults("ch05_static_measurements")
     assert base.changed() == {}
     other = Ch5.build(c_d=0.6)
     assert other.c_d == 0.6 and other.changed() == {"c_d": 0.6}
@@ -62,7 +62,7 @@ def test_bad_values_are_refused_with_a_clear_error(values: dict, exc: type, matc
 
 def test_an_inputs_class_must_declare_exactly_the_page_parameters() -> None:
     @dataclass(frozen=True)
-    class Short(P.Inputs):
+    class Short(params.Inputs):
         NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
         c_d: float
 
@@ -84,7 +84,7 @@ def test_a_cached_function_of_the_inputs_recomputes_for_other_values_only() -> N
     assert calls == [0.5, 0.6]
 
 
-def _param(**kw) -> P.Parameter:
+def _param(**kw) -> params.Parameter:
     base = dict(
         name="noise",
         notebooks=("chXX_demo",),
@@ -99,7 +99,7 @@ def _param(**kw) -> P.Parameter:
         source="a choice of this book",
         description="surrogate noise fraction",
     )
-    return P.Parameter(**{**base, **kw})
+    return params.Parameter(**{**base, **kw})
 
 
 def test_exclusive_bounds_refuse_the_bound_itself() -> None:
@@ -110,7 +110,7 @@ def test_exclusive_bounds_refuse_the_bound_itself() -> None:
         p.validate(1.0)
     with pytest.raises(ValueError, match="outside its physical range"):
         _param(min_open=True).validate(0.0)
-    assert P.spec("c_d").range_text() == "(0, 1]"
+    assert params.spec("c_d").range_text() == "(0, 1]"
 
 
 _HEADER = "name,notebooks,constant,default,type,unit,thesis_value,min,max,choices,source,description\n"
@@ -133,13 +133,13 @@ def test_malformed_registry_rows_are_refused(tmp_path, row: str, match: str) -> 
     path = tmp_path / "parameters.csv"
     path.write_text(_HEADER + row + "\n", encoding="utf-8")
     with pytest.raises(ValueError, match=match):
-        P._load(path)
+        params._load(path)
 
 
 def test_the_registry_parses_exclusive_bounds(tmp_path) -> None:
     path = tmp_path / "parameters.csv"
     path.write_text(_HEADER + "noise,nb,,0.02,float,-,0.02,0,<1,,src,desc\n", encoding="utf-8")
-    p = P._load(path)["noise"]
+    p = params._load(path)["noise"]
     assert (p.min, p.max, p.min_open, p.max_open) == (0.0, 1.0, False, True)
 
 
@@ -148,7 +148,7 @@ def test_the_registry_parses_exclusive_bounds(tmp_path) -> None:
     [("c_d", "0.6", 0.6), ("c_d", " 1 ", 1.0), ("rho", "1.2e0", 1.2)],
 )
 def test_parse_converts_text_to_the_declared_type(name: str, text: str, expected: float) -> None:
-    value = P.parse(name, text)
+    value = params.parse(name, text)
     assert value == expected and isinstance(value, float)
 
 
@@ -165,15 +165,15 @@ def test_parse_converts_text_to_the_declared_type(name: str, text: str, expected
 )
 def test_parse_refuses_bad_text(name: str, text: str, exc: type, match: str) -> None:
     with pytest.raises(exc, match=match):
-        P.parse(name, text)
+        params.parse(name, text)
 
 
 def test_the_generated_cell_reads_back_as_the_registry() -> None:
     nb = "ch05_static_measurements"
-    cell = P.read_cell(P.cell_source(nb))
-    assert {k: v for k, (v, _) in cell.items()} == P.defaults(nb)
+    cell = params.read_cell(params.cell_source(nb))
+    assert {k: v for k, (v, _) in cell.items()} == params.defaults(nb)
     for name, (_, comment) in cell.items():
-        p = P.spec(name)
+        p = params.spec(name)
         assert f"[{p.unit}]" in comment and f"thesis {p.thesis_value}" in comment
         assert f"range {p.range_text()}" in comment
 
@@ -190,18 +190,18 @@ def test_the_generated_cell_reads_back_as_the_registry() -> None:
 )
 def test_read_cell_refuses_anything_but_literal_assignments(source: str, match: str) -> None:
     with pytest.raises(ValueError, match=match):
-        P.read_cell(source)
+        params.read_cell(source)
 
 
 def test_table_shows_the_values_given() -> None:
     nb = "ch05_static_measurements"
-    assert list(P.table(nb).index) == P.names(nb)
-    assert P.table(nb, {"c_d": 0.6}).loc["c_d", "value"] == 0.6
-    assert P.table(nb).loc["c_d", "value"] == 0.5
-    header = [h.strip() for h in P.markdown(nb).splitlines()[0].strip("|").split("|")]
+    assert list(params.table(nb).index) == params.names(nb)
+    assert params.table(nb, {"c_d": 0.6}).loc["c_d", "value"] == 0.6
+    assert params.table(nb).loc["c_d", "value"] == 0.5
+    header = [h.strip() for h in params.markdown(nb).splitlines()[0].strip("|").split("|")]
     assert header[0] == "name" and "value" not in header and "thesis value" in header
     with pytest.raises(KeyError, match="no parameters declared"):
-        P.table("ch99_nothing")
+        params.table("ch99_nothing")
 
 
 def test_every_registry_notebook_is_a_page_of_the_book() -> None:
@@ -210,7 +210,7 @@ def test_every_registry_notebook_is_a_page_of_the_book() -> None:
 
     BOOK = book_dir()
 
-    missing = [nb for nb in P.notebooks() if not any((BOOK / f"{nb}{ext}").exists() for ext in (".ipynb", ".md"))]
+    missing = [nb for nb in params.notebooks() if not any((BOOK / f"{nb}{ext}").exists() for ext in (".ipynb", ".md"))]
     assert not missing, f"data/parameters.csv names notebooks that are not pages of book/: {missing}"
 
 
