@@ -16,6 +16,8 @@ from hoverlib.book.whatif import book_dir, chapter_notebooks
 from hoverlib.thesis import parameters as params
 
 BOOK = book_dir()
+#: characters of a code line the page shows without cutting it (the book's code column)
+CODE_COLUMN = 79
 
 NOTEBOOKS = chapter_notebooks()
 
@@ -66,29 +68,11 @@ def test_the_parameters_cell_is_the_registry(stem: str) -> None:
         assert type(value) is type(p.default) and value == p.default, (
             f"book/{stem}.ipynb: {name} = {value!r}, but its registry default is {p.default!r}; {hint}"
         )
-        for what, ok in _comment_gives(p, comment).items():
-            assert ok, f"book/{stem}.ipynb: the comment of {name} does not give its {what}; {hint}"
-
-
-def _comment_gives(p: params.Parameter, comment: str) -> dict[str, bool]:
-    """Whether a parameters-cell comment gives the unit, the thesis value and the range of ``p``.
-
-    The unit as ``[unit]``; the thesis value as its first number (or "not ..."
-    where the thesis gives none); the range as the registry prints it, or as
-    ``range [...]`` / ``range (...)`` in the notebook's own words (a range in
-    minutes and hours, say), or as the choices of a str or bool parameter.
-    """
-    low = comment.lower()
-    tv = p.thesis_value.strip() or "not stated"
-    first = re.search(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", tv)
-    thesis = "not" in low if tv.lower().startswith("not") or not first else first.group(0) in comment
-    choices = p.choices or (("True", "False") if p.type == "bool" else ())
-    rng = (
-        p.range_text() in comment
-        or re.search(r"range\s*[\[(]", low) is not None
-        or bool(choices and all(c in comment for c in choices))
-    )
-    return {"unit": f"[{p.unit}]" in comment, "thesis value": thesis, "range": rng}
+        assert comment == params.comment(name), (
+            f"book/{stem}.ipynb: the comment of {name} is {comment!r}, not its unit and label; {hint}"
+        )
+    longest = max(len(line) for line in cell.source.splitlines())
+    assert longest <= CODE_COLUMN, f"book/{stem}.ipynb: a parameters-cell line of {longest} characters is cut on a page"
 
 
 @pytest.mark.parametrize("stem", _with_parameters())
@@ -162,7 +146,8 @@ def test_the_hard_code_check_sees_arguments_but_not_styling() -> None:
     ]
 
 
-def test_the_comment_check() -> None:
-    p = params.spec("c_d")
-    assert all(_comment_gives(p, params.comment("c_d")).values())
-    assert _comment_gives(p, "discharge coefficient") == {"unit": False, "thesis value": False, "range": False}
+def test_the_registry_labels_fit_the_code_column() -> None:
+    for name in params.names():
+        p = params.spec(name)
+        line = f"{name} = {p.default!r}  # {params.comment(name)}"
+        assert len(line) <= CODE_COLUMN, f"{name}: its parameters-cell line has {len(line)} characters: {line}"

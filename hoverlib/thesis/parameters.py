@@ -53,8 +53,9 @@ One row per parameter, columns:
     empty for no bound;
 ``choices``
     for a ``str`` parameter, the allowed values, ``|``-separated;
-``source``, ``description``
-    where the thesis states it, and what it is.
+``source``, ``label``, ``description``
+    where the thesis states it, a short label (the comment of its line in the
+    ``parameters`` cell, at most :data:`LABEL_CHARS` characters), and what it is.
 
 A notebook's ``parameters`` cell is generated from these rows by
 :func:`cell_source` (and checked against them by the test suite), its
@@ -109,8 +110,11 @@ _COLUMNS = [
     "max",
     "choices",
     "source",
+    "label",
     "description",
 ]
+#: the longest label: with the name, the value and the unit, a parameters-cell line fits a code column
+LABEL_CHARS = 44
 _TYPES = ("float", "int", "str", "bool")
 
 
@@ -129,6 +133,7 @@ class Parameter:
     max: float | None
     choices: tuple[str, ...]
     source: str
+    label: str
     description: str
     min_open: bool = False
     max_open: bool = False
@@ -228,8 +233,10 @@ def _load(path: Path | None = None) -> dict[str, Parameter]:
             raise ValueError(f"{where}: type {r['type']!r} is not one of {_TYPES}")
         if not r["notebooks"].strip():
             raise ValueError(f"{where}: column 'notebooks' is empty")
-        if not r["description"].strip() or not r["source"].strip():
-            raise ValueError(f"{where}: 'description' and 'source' are required")
+        if not r["description"].strip() or not r["source"].strip() or not r["label"].strip():
+            raise ValueError(f"{where}: 'label', 'description' and 'source' are required")
+        if len(r["label"]) > LABEL_CHARS:
+            raise ValueError(f"{where}: label {r['label']!r} is longer than {LABEL_CHARS} characters")
         if r["constant"]:
             if r["default"] or r["unit"]:
                 raise ValueError(
@@ -264,6 +271,7 @@ def _load(path: Path | None = None) -> dict[str, Parameter]:
             max=hi,
             choices=tuple(c.strip() for c in r["choices"].split("|") if c.strip()),
             source=r["source"],
+            label=r["label"],
             description=r["description"],
             min_open=lo_open,
             max_open=hi_open,
@@ -452,16 +460,16 @@ def parse(name: str, text: str) -> Any:
 
 
 def comment(name: str) -> str:
-    """The comment of ``name``'s line in a ``parameters`` cell: description, unit, thesis value, range."""
+    """The comment of ``name``'s line in a ``parameters`` cell: its unit and its label (the table gives the rest)."""
     p = spec(name)
-    return f"{p.description} [{p.unit}]; thesis {p.thesis_value or 'not stated'} ({p.source}); range {p.range_text()}"
+    return f"[{p.unit}] {p.label}"
 
 
 def cell_source(notebook: str) -> str:
     """The ``parameters`` cell of ``notebook`` as the registry declares it, one assignment a line.
 
-    >>> print(cell_source("ch05_static_measurements").splitlines()[0])  # doctest: +ELLIPSIS
-    c_d = 0.5  # discharge coefficient ... [-]; thesis 0.5 (§5.1.2); range (0, 1]
+    >>> print(cell_source("ch05_static_measurements").splitlines()[0])
+    c_d = 0.5  # [-] feed-orifice discharge coefficient (Eq 5.1)
     """
     return "\n".join(f"{n} = {v!r}  # {comment(n)}" for n, v in defaults(notebook).items())
 

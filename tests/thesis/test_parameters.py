@@ -97,6 +97,7 @@ def _param(**kw) -> params.Parameter:
         max=1.0,
         choices=(),
         source="a choice of this book",
+        label="surrogate noise",
         description="surrogate noise fraction",
     )
     return params.Parameter(**{**base, **kw})
@@ -113,20 +114,22 @@ def test_exclusive_bounds_refuse_the_bound_itself() -> None:
     assert params.spec("c_d").range_text() == "(0, 1]"
 
 
-_HEADER = "name,notebooks,constant,default,type,unit,thesis_value,min,max,choices,source,description\n"
+_HEADER = "name,notebooks,constant,default,type,unit,thesis_value,min,max,choices,source,label,description\n"
 
 
 @pytest.mark.parametrize(
     ("row", "match"),
     [
-        ("x,nb,,0.5,float,-,0.5,a,1,,src,desc", "'min' = 'a' is not a number"),
-        ("x,nb,,0.5,float,-,0.5,1,0,,src,desc", "is not below max"),
-        ("x,nb,,0.5,float,-,0.5,>0,<inf,,src,desc", "not finite"),
-        ("x,nb,,1.5,float,-,0.5,0,<1,,src,desc", "its default is not allowed"),
-        ("1x,nb,,0.5,float,-,0.5,0,1,,src,desc", "not a Python identifier"),
-        ("x,nb,,0.5,complex,-,0.5,0,1,,src,desc", "type 'complex'"),
-        ("x,,,0.5,float,-,0.5,0,1,,src,desc", "'notebooks' is empty"),
-        ("x,nb,C_D,0.5,float,-,0.5,0,1,,src,desc", "leave 'default' and 'unit' empty"),
+        ("x,nb,,0.5,float,-,0.5,a,1,,src,lbl,desc", "'min' = 'a' is not a number"),
+        ("x,nb,,0.5,float,-,0.5,0,1,,src,,desc", "'label', 'description' and 'source' are required"),
+        ("x,nb,,0.5,float,-,0.5,0,1,,src," + "a" * 45 + ",desc", "longer than 44 characters"),
+        ("x,nb,,0.5,float,-,0.5,1,0,,src,lbl,desc", "is not below max"),
+        ("x,nb,,0.5,float,-,0.5,>0,<inf,,src,lbl,desc", "not finite"),
+        ("x,nb,,1.5,float,-,0.5,0,<1,,src,lbl,desc", "its default is not allowed"),
+        ("1x,nb,,0.5,float,-,0.5,0,1,,src,lbl,desc", "not a Python identifier"),
+        ("x,nb,,0.5,complex,-,0.5,0,1,,src,lbl,desc", "type 'complex'"),
+        ("x,,,0.5,float,-,0.5,0,1,,src,lbl,desc", "'notebooks' is empty"),
+        ("x,nb,C_D,0.5,float,-,0.5,0,1,,src,lbl,desc", "leave 'default' and 'unit' empty"),
     ],
 )
 def test_malformed_registry_rows_are_refused(tmp_path, row: str, match: str) -> None:
@@ -138,7 +141,7 @@ def test_malformed_registry_rows_are_refused(tmp_path, row: str, match: str) -> 
 
 def test_the_registry_parses_exclusive_bounds(tmp_path) -> None:
     path = tmp_path / "parameters.csv"
-    path.write_text(_HEADER + "noise,nb,,0.02,float,-,0.02,0,<1,,src,desc\n", encoding="utf-8")
+    path.write_text(_HEADER + "noise,nb,,0.02,float,-,0.02,0,<1,,src,lbl,desc\n", encoding="utf-8")
     p = params._load(path)["noise"]
     assert (p.min, p.max, p.min_open, p.max_open) == (0.0, 1.0, False, True)
 
@@ -174,8 +177,7 @@ def test_the_generated_cell_reads_back_as_the_registry() -> None:
     assert {k: v for k, (v, _) in cell.items()} == params.defaults(nb)
     for name, (_, comment) in cell.items():
         p = params.spec(name)
-        assert f"[{p.unit}]" in comment and f"thesis {p.thesis_value}" in comment
-        assert f"range {p.range_text()}" in comment
+        assert comment == f"[{p.unit}] {p.label}"
 
 
 @pytest.mark.parametrize(
