@@ -31,16 +31,21 @@ take as their first argument.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
+import numpy as np
 import pandas as pd
 
 from hoverlib.craft import lumped_parameter as lp
 from hoverlib.ledger import Chapter
+from hoverlib.thesis import data
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
-__all__ = ["Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table"]
+__all__ = [
+    "Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table", "eq_a5_exponent",
+]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -140,3 +145,22 @@ LEDGER.register("appA.tau", lambda inputs: model(inputs).rise_time)
 LEDGER.register("appA.tau_gauge", lambda inputs: model(inputs, "gauge").rise_time)
 LEDGER.register("appA.tau_identified", lambda inputs: lp.identified_rise_time())
 LEDGER.register("appA.beta_el_required", beta_el_required)
+
+
+def eq_a5_exponent() -> tuple[float, float]:
+    """The exponent ``n`` of ``P_f - P_c ~ Q^n`` over Table 5.1, and its standard error: Eq A5 states ``n = 1``.
+
+    Least squares in logarithms over the cells with ``Q > 0`` and ``P_f > P_c``,
+    the misprinted flow rate at ``h_n = +5``, ``alpha = 20`` left out (56 cells).
+    """
+    t = data.load_table_5_1()
+    dp = (t["P_f_kPa"] - t["P_c_kPa"]).to_numpy()
+    q = t["Q_m3_s"].to_numpy()
+    keep = (q > 0) & (dp > 0) & ~((t["h_n_cm"] == 5) & (t["alpha_deg"] == 20)).to_numpy()
+    x, y = np.log(q[keep]), np.log(dp[keep])
+    b, a = np.polyfit(x, y, 1)
+    s2 = float(np.sum((y - a - b * x) ** 2) / (x.size - 2))
+    return float(b), math.sqrt(s2 / float(np.sum((x - x.mean()) ** 2)))
+
+
+LEDGER.register("appA.eq_A5.exponent", lambda inputs: eq_a5_exponent()[0])

@@ -26,6 +26,7 @@ function that depends on it takes as its first argument.
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar
@@ -51,6 +52,9 @@ __all__ = [
     "rebuild_entry",
     "table_a_check",
     "row_id",
+    "r_l1_working",
+    "k_s_working",
+    "z_c_working",
     "model_inputs",
     "b11_model",
     "b12_model",
@@ -356,3 +360,38 @@ def time_lag_table(inputs: Inputs) -> pd.DataFrame:
 
 
 LEDGER.register("appB.time_lag.simple_ratio", lambda inputs: float(time_lag_table(inputs).iloc[0, 1]))
+
+
+# --------------------------------------------------------------------------- Table A at the thesis's working precision
+
+
+@LEDGER.working(row_id("R_L1", "2.55"))
+def r_l1_working(inputs: Inputs) -> float:
+    """``R_L1 = R_L + |R_f|`` at 2.55 kPa as Table A's 0.05-kPa/(m^3/s) steps carry it.
+
+    The resistances are steps of 0.05 kPa/(m^3/s) converted with g = 9.81; here
+    0.75 + 3.5 = 4.25 kPa/(m^3/s) is carried as 4.2 (truncated) before the
+    conversion: 428.1, as printed.
+    """
+    c = column("2.55")
+    kpa = (c["R_L"][0] + c["R_f"][0]) * 9.81 / 1000
+    return math.floor(kpa * 10 + 1e-9) / 10 * 1000 / 9.81
+
+
+@LEDGER.working(row_id("K_S", "1.27"))
+def k_s_working(inputs: Inputs) -> float:
+    """``K_S = K_C R_C / (R_S + R_L + |R_f|)`` at 1.27 kPa with the column's printed (rounded) ``K_C``.
+
+    The same route gives 22.21 at 2.24 kPa (printed 22.2) and 19.03 at 2.55 kPa (printed 19).
+    """
+    c = column("1.27")
+    k_c = float(_printed().iloc[COLUMNS.index("1.27")]["K_C"])
+    return k_c * c["R_C"][0] / (c["R_S"][0] + c["R_L"][0] + c["R_f"][0])
+
+
+@LEDGER.working(row_id("Z_c", "2.55"))
+def z_c_working(inputs: Inputs) -> float:
+    """``Z_c = rho c / A_d`` at 2.55 kPa with one sound speed for the table, ``c = L / tau_C`` (printed 0.0042 s)."""
+    c = column("2.55")
+    speed = c["L"][0] / c["tau_C"][0]
+    return tl.characteristic_impedance(air(inputs)["rho"], speed, c["A_d"][0]) / tl.G_KGF

@@ -11,6 +11,7 @@ cached on it.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -306,3 +307,27 @@ def hover_gaps(inputs: Inputs) -> pd.DataFrame:
 def hover_gap_max(inputs: Inputs) -> float:
     """Largest Eq 5.3 hover gap over Table 5.1 (cm)."""
     return float(hover_gaps(inputs)["h_cm"].max())
+
+
+#: The straight-line range of §5.1.4 over which the per-height slopes are compared (P_c >= 0.52 kPa there).
+AE_VARIATION_MAX_HEIGHT_CM = 3
+
+
+def effective_area_variation(max_height_cm: int = AE_VARIATION_MAX_HEIGHT_CM) -> tuple[float, float]:
+    """§5.1.4's "+-10 %" on A_e: half-range (%) of the per-height slopes about their mean, and its standard error.
+
+    One slope of lift on cushion pressure per nominal height (its five blade
+    angles) up to ``max_height_cm``; the standard error from the two extreme
+    slopes'. Over every height the half-range is 45 %: the row is *ambiguous*.
+    """
+    t = table()
+    fits = {int(h): static.effective_area(g["P_c_kPa"], g["L_kN"]) for h, g in t.groupby("h_n_cm")}
+    sel = [f for h, f in fits.items() if h <= max_height_cm]
+    a = np.array([f.area_m2 for f in sel])
+    se = np.array([f.stderr_m2 for f in sel])
+    i, j = int(np.argmax(a)), int(np.argmin(a))
+    mean = float(a.mean())
+    return 100 * (a[i] - a[j]) / 2 / mean, 100 * math.hypot(se[i], se[j]) / 2 / mean
+
+
+LEDGER.register("ch5.s5_1_4.A_e_variation", lambda inputs: effective_area_variation()[0])

@@ -86,6 +86,7 @@ class Chapter:
         self.prefix = prefix
         self.inputs = inputs
         self._rows: dict[str, Rebuild] = {}
+        self._working: dict[str, Rebuild] = {}
         _CHAPTERS[prefix] = self
 
     def __repr__(self) -> str:
@@ -111,6 +112,24 @@ class Chapter:
         def deco(func: Rebuild) -> Rebuild:
             for rid in row_ids:
                 self.register(rid, func)
+            return func
+
+        return deco
+
+    def working(self, *row_ids: str) -> Callable[[Rebuild], Rebuild]:
+        """Decorator: register the decorated function as the working-precision value of ``row_ids``.
+
+        The value the row's arithmetic gives at the thesis's own working precision
+        (its rounded or truncated intermediates), which an ``explained (working
+        precision)`` row is judged on; the exact rebuild stays registered with
+        :meth:`rebuilds`.
+        """
+
+        def deco(func: Rebuild) -> Rebuild:
+            for rid in row_ids:
+                if not rid.startswith(self.prefix + "."):
+                    raise ValueError(f"ledger id {rid!r} does not belong to page prefix {self.prefix!r}")
+                self._working[rid] = func
             return func
 
         return deco
@@ -179,10 +198,11 @@ class Chapter:
             else:
                 try:
                     rebuilt = float(self._rows[rid](inputs))
+                    working = float(self._working[rid](inputs)) if rid in self._working else math.nan
                 except Exception as exc:  # report, do not hide: the row fails
                     failures.append(f"ledger row {rid}: rebuild raised {type(exc).__name__}: {exc}")
-                    rebuilt = math.nan
-                chk = check_row(row, rebuilt)
+                    rebuilt = working = math.nan
+                chk = check_row(row, rebuilt, working)
                 if chk.message:
                     failures.append(chk.message)
             records.append(record(row, chk))

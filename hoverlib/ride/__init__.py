@@ -17,7 +17,7 @@ ISO 2631 (1974), vertical ``a_z`` (:mod:`hoverlib.ride.iso2631_1974`)
     (it divided by 3.15) and :func:`~hoverlib.ride.allowable_exposure_1974`, the exposure time a
     one-third-octave spectrum allows. **Provenance:** the 1974 levels are a
     transcription of the standard's table, unverified except where their
-    ``public_check`` column says a located public source agrees (see that module).
+    ``public_check`` column cites a document that states the level (see that module).
 ISO 2631-1:1997 (:mod:`hoverlib.ride.iso2631_1997`)
     the frequency weightings from the standard's Annex A (:func:`~hoverlib.ride.wk`, :func:`~hoverlib.ride.wf`,
     :func:`~hoverlib.ride.wd` and :func:`~hoverlib.ride.wk_tf`, :func:`~hoverlib.ride.wf_tf`,

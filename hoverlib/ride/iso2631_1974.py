@@ -13,7 +13,7 @@ and the shape the standard gives them (flat 4-8 Hz, rising as ``f**-0.5`` below 
 and as ``f`` above 8 Hz). **Provenance:** no public copy of the 1974 standard's table
 could be found (``data/README.md`` lists the searches); the levels are a
 transcription of the standard's table and are unverified, except where the
-``public_check`` column says a located public source agrees; a result that uses them
+``public_check`` column cites a document that states the level; a result that uses them
 should say so. Below 1 Hz the 1974 curves do not apply; the
 standard that replaced them is :mod:`hoverlib.ride.iso2631_1997`.
 
@@ -90,7 +90,7 @@ def load_iso2631_1974_levels(path: str | Path | None = None) -> pd.DataFrame:
 
     Columns ``exposure`` (as the standard labels it, "24 h" .. "1 min"),
     ``exposure_h``, ``a_flat_m_s2`` (rms, vertical a_z) and ``public_check``
-    (whether a located public source agrees; see ``data/README.md``).
+    (the document that states the level, or ``unverified``; see ``data/README.md``).
 
     Raises
     ------
@@ -153,8 +153,8 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
     level is interpolated log-log** (linear in ``log a`` against ``log T``), as
     the standard's curves are drawn on logarithmic axes.
 
-    The levels are a transcription of the 1974 table, not verified
-    against a public copy except where ``public_check`` says so (see the
+    The levels are a transcription of the 1974 table, unverified except
+    where ``public_check`` cites a document that states them (see the
     module docstring).
 
     Parameters

@@ -44,7 +44,7 @@ def test_the_page_has_its_own_design_inputs() -> None:
 
 def test_the_page_rows_are_registered() -> None:
     assert set(ch9.LEDGER.registered_ids()) == set(ch9.LEDGER.ids())
-    assert len(ch9.LEDGER.ids()) == 40
+    assert len(ch9.LEDGER.ids()) == 42
 
 
 # --------------------------------------------------------------------------- Eq 9.3, the scaling

@@ -19,6 +19,7 @@ from __future__ import annotations
 import functools
 import math
 
+import control
 import numpy as np
 import pandas as pd
 
@@ -33,6 +34,8 @@ from hoverlib.craft.heave.waves import FT_M
 from hoverlib.thesis import constants, data, models
 
 __all__ = [
+    "g_ch_at_encounter",
+    "eq_7_1_order",
     "lumped_time_constants",
     "appendix_a_rise_time",
     "release_table",
@@ -278,3 +281,27 @@ def chain_traces(inputs: Inputs) -> dict[str, np.ndarray]:
     """Model traces of Fig 7.3: the identified chain's output after each block."""
     f = fit(inputs, "fig7_3")
     return dict(zip(CHAIN_TRACES, f.outputs(), strict=True))
+
+
+# ------------------------------------------------------------------------- §7.1.4: the cushion-craft dynamics left out
+
+
+def g_ch_at_encounter(inputs: Inputs) -> complex:
+    """``G_ch(j w_e)``: the identified cushion-craft dynamics (75 rad/s, 0.7; §7.1.6) at the 10 ft waves' encounter.
+
+    §7.1.4 calls ``G_ch`` insignificant and leaves it out of the loop; ``w_e = 2 pi V / lambda``
+    at the page's arm speed and wavelength (the thesis prints no arm speed).
+    """
+    w_e = heave.encounter_frequency(inputs.arm_speed_ft_s, inputs.wavelength_ft)
+    g = models.G_ch(constants.get("craft_cushion_wn_rad_s"), constants.get("craft_cushion_zeta"))
+    return complex(control.evalfr(g, 1j * w_e))
+
+
+def eq_7_1_order() -> int:
+    """The order of Eq 7.1's denominator as printed (§7.1.1 calls it a 6th order model)."""
+    return len(np.trim_zeros(np.asarray(models.G_alpha().den[0][0], dtype=float), "f")) - 1
+
+
+LEDGER.register("ch7.s7_1_4.G_ch.gain_10ft", lambda inputs: abs(g_ch_at_encounter(inputs)))
+LEDGER.register("ch7.s7_1_4.G_ch.phase_10ft", lambda inputs: math.degrees(float(np.angle(g_ch_at_encounter(inputs)))))
+LEDGER.register("ch7.eq7_1.order", lambda inputs: float(eq_7_1_order()))

@@ -40,17 +40,21 @@ from hoverlib.chapters.ch8 import design as ch8_design
 from hoverlib.chapters.ch8 import sea as ch8_sea
 from hoverlib.chapters.ch8 import sea_states as ch8_sea_states
 from hoverlib.chapters.ch8 import simulation as ch8_simulation
+from hoverlib.chapters.ch8 import spectrum_checks as ch8_spectrum_checks
 from hoverlib.chapters.ch8 import table8_2 as ch8_table8_2
 from hoverlib.chapters.ch8 import table8_3 as ch8_table8_3
+from hoverlib.chapters.ch8 import working_precision as ch8_working_precision
 from hoverlib.chapters.ch8.common import *  # noqa: F403
 from hoverlib.chapters.ch8.design import *  # noqa: F403
 from hoverlib.chapters.ch8.sea import *  # noqa: F403
 from hoverlib.chapters.ch8.sea_states import *  # noqa: F403
 from hoverlib.chapters.ch8.simulation import *  # noqa: F403
+from hoverlib.chapters.ch8.spectrum_checks import *  # noqa: F403
 from hoverlib.chapters.ch8.table8_2 import *  # noqa: F403
 from hoverlib.chapters.ch8.table8_3 import *  # noqa: F403
+from hoverlib.chapters.ch8.working_precision import *  # noqa: F403
 
-#: every public name of the seven modules (each module's own ``__all__``)
+#: every public name of the nine modules (each module's own ``__all__``)
 __all__ = [
     *ch8_common.__all__,
     *ch8_sea.__all__,
@@ -59,4 +63,6 @@ __all__ = [
     *ch8_design.__all__,
     *ch8_simulation.__all__,
     *ch8_sea_states.__all__,
+    *ch8_working_precision.__all__,
+    *ch8_spectrum_checks.__all__,
 ]

@@ -416,3 +416,13 @@ def draw_feedback_system(ax=None):  # noqa: ANN001, ANN201 (matplotlib)
     ax.text(3.0, 2.4, "u", ha="right", va="center", fontsize=10)
     ax.text(4.45, top - 0.65, "+", fontsize=9)
     return ax
+
+
+def _tradeoff_end(inputs: Inputs, end: int, column: str) -> float:
+    return float(tradeoff(inputs).sweep.iloc[end][column])
+
+
+LEDGER.register("ch8.wiener.tradeoff.g_ratio_lam_min", lambda inputs: _tradeoff_end(inputs, 0, "g ratio"))
+LEDGER.register("ch8.wiener.tradeoff.u_var_lam_min", lambda inputs: _tradeoff_end(inputs, 0, "u_var"))
+LEDGER.register("ch8.wiener.tradeoff.g_ratio_lam_max", lambda inputs: _tradeoff_end(inputs, -1, "g ratio"))
+LEDGER.register("ch8.wiener.tradeoff.u_var_lam_max", lambda inputs: _tradeoff_end(inputs, -1, "u_var"))

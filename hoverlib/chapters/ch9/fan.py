@@ -21,6 +21,7 @@ from hoverlib.craft import static
 from hoverlib.thesis import constants, data
 
 __all__ = [
+    "fan_law_ratios",
     "FanCurves",
     "fan_curves",
     "fan_authority",
@@ -223,3 +224,13 @@ def operating_point_move(inputs: Inputs, which: str = "height") -> pd.DataFrame:
 def reynolds_number(inputs: Inputs) -> float:
     """Blade-section Reynolds number ``V c / nu`` at the §9.2.1 wind-tunnel speed and chord (``nu_air_m2_s``)."""
     return constants.get("wind_tunnel_speed_m_s") * constants.get("blade_chord_m") / inputs.nu_air_m2_s
+
+
+def fan_law_ratios() -> dict[str, float]:
+    """§9.2.1's 5200 against 7000 rpm "much less than planned" by the fan laws: ``Q ~ N``, ``P ~ N^2``."""
+    r = constants.get("fan_speed_rpm") / constants.get("fan_top_speed_rpm")
+    return {"flow": r, "pressure": r**2}
+
+
+LEDGER.register("ch9.s9_2_1.flow_ratio", lambda inputs: fan_law_ratios()["flow"])
+LEDGER.register("ch9.s9_2_1.pressure_ratio", lambda inputs: fan_law_ratios()["pressure"])
