@@ -27,6 +27,11 @@ parse:
 bibtex_bibfiles:
   - references.bib
 
+# The public address of the repository, shown with the provenance line of every page and of the
+# PDF. Unset (""): no public address is published yet, and the pages say so.
+repository:
+  url: ""
+
 html:
   use_repository_button: false
   use_issues_button: false

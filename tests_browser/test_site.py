@@ -15,19 +15,32 @@ to any other host is blocked, counted and fails the page. For each page:
 * every internal link resolves: its file exists and its ``#anchor`` is an id
   of the target page;
 * a notebook page offers its ``.ipynb`` source for download;
-* a thesis-vs-rebuilt table (``table.hoverlib-card``) fits its column at
-  1300 px, so its verdict columns need no horizontal scroll.
+* what a reader sees (``reader.js``), at 1280 x 900 and at 390 x 844: no
+  equation cut off or past the column, no MathJax error, no raw TeX in the
+  text, the page title or a link text; at 1280 px every table fits the column,
+  at 390 px a wider table scrolls in its own box with its first column in view;
+  no number or word broken across lines in a table, no ellipsed label, no ASCII
+  maths (``s^2``, ``P_c``) in a table cell; at 1280 px no figure below three
+  quarters of its declared width or with text below 9 pt as shown; every
+  figure linked to its full-size file; the page never scrolls sideways.
 
-The search page must find a known word, and a screenshot of a chapter page is
-saved to ``book/_build/browser/`` (the test artifact). A failure names the
-page and the problem.
+Two kinds are reported, never failed (:data:`REPORT_ONLY`): code lines cut at
+the right and bare ``{...}`` outputs, which the pages' own code cells decide.
+
+The search page must find a known word and show no raw TeX in its results. A
+full-page screenshot of every page at both widths is saved to
+``book/_build/browser/`` (``<page>-1280.png``, ``<page>-390.png``), with
+``defects.md``, the count of each kind of defect per page and width. A failure
+names the page, the width and the problem.
 """
 
 from __future__ import annotations
 
 import functools
 import http.server
+import json
 import os
+import re
 import threading
 from pathlib import Path
 from urllib.parse import unquote, urljoin, urlsplit
@@ -37,7 +50,7 @@ from bs4 import BeautifulSoup
 
 REPO = Path(__file__).resolve().parents[1]
 SITE = Path(os.environ.get("BOOK_SITE", REPO / "book" / "_build" / "html"))  # BOOK_SITE: test another build
-ARTIFACTS = REPO / "book" / "_build" / "browser"
+ARTIFACTS = Path(os.environ.get("BROWSER_ARTIFACTS", REPO / "book" / "_build" / "browser"))
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 # as /work/.library/env/machines/python.md: without the background-networking flags Chromium
 # tries Google's hosts at start and on a closed network logs refused connections
@@ -51,7 +64,12 @@ ARGS = [
     "--disable-component-update",
     "--disable-sync",
 ]
-VIEWPORT = {"width": 1300, "height": 900}
+WIDTHS = {1280: 900, 390: 844}  # desktop and phone: width -> height
+READER_JS = (Path(__file__).parent / "reader.js").read_text()
+#: defects that are counted and reported but do not fail a page
+REPORT_ONLY = ("code-cut", "bare-output")
+#: a full-page screenshot is cut at this height (Chromium's limit for one capture is 16384 device px)
+MAX_SHOT = 16000
 SCREENSHOT_PAGE = "ch07_dynamic_analysis.html"
 SEARCH_WORD = "hovercraft"
 
@@ -102,11 +120,11 @@ def _ids(page: str) -> frozenset[str]:
 class Visit:
     """One page opened in a fresh browser context (a fresh profile), with everything it logged."""
 
-    def __init__(self, browser, base: str, page: str) -> None:
+    def __init__(self, browser, base: str, page: str, width: int = 1280) -> None:
         self.base, self.page = base, page
         self.problems: list[str] = []
         self.blocked: list[str] = []
-        self.context = browser.new_context(viewport=VIEWPORT)
+        self.context = browser.new_context(viewport={"width": width, "height": WIDTHS.get(width, 900)})
         self.context.route("**/*", self._route)
         self.tab = self.context.new_page()
         self.tab.on("console", self._console)
@@ -192,6 +210,8 @@ def _check_links(v: Visit) -> None:
         if path.endswith("/"):
             target = target / "index.html"
         if not target.exists():
+            if path == PDF and not os.environ.get("CI"):
+                continue  # `make pdf` not run here; test_pdf_is_built_and_linked says so, and CI requires it
             v.problems.append(f"link {href!r}: {path} does not exist")
             continue
         if parts.fragment and target.suffix == ".html":
@@ -211,31 +231,39 @@ def _check_download(v: Visit) -> None:
             v.problems.append(f"no download link to the notebook source _sources/{stem}.ipynb")
 
 
-def _check_tables(v: Visit) -> None:
-    wide = v.tab.evaluate(
-        "() => Array.from(document.querySelectorAll('table.hoverlib-card')).map((t, i) => {"
-        " const box = t.closest('.cell_output, .output') || t.parentElement;"
-        " return [i, Math.round(t.getBoundingClientRect().width), Math.round(box.clientWidth)]; })"
-        ".filter(([i, w, c]) => w > c + 1)"
-    )
-    for i, w, c in wide:
-        v.problems.append(
-            f"thesis-vs-rebuilt table {i + 1} is {w} px wide in a {c} px column: its verdict needs a scroll"
-        )
+PDF = "book.pdf"  # the whole book (make pdf), linked from every page's download menu
+DEFECTS: dict[tuple[str, int], dict[str, list[str]]] = {}
 
 
+def _reader_defects(v: Visit, width: int) -> dict[str, list[str]]:
+    return v.tab.evaluate(READER_JS, width)
+
+
+def _screenshot(v: Visit, page: str, width: int) -> None:
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    height = v.tab.evaluate("() => document.documentElement.scrollHeight")
+    path = ARTIFACTS / f"{page.removesuffix('.html')}-{width}.png"
+    if height <= MAX_SHOT:
+        v.tab.screenshot(path=str(path), full_page=True)
+    else:
+        v.tab.screenshot(path=str(path), full_page=True, clip={"x": 0, "y": 0, "width": width, "height": MAX_SHOT})
+
+
+@pytest.mark.parametrize("width", sorted(WIDTHS, reverse=True))
 @pytest.mark.parametrize("page", PAGES)
-def test_page(browser, server, page: str) -> None:
-    v = Visit(browser, server, page)
+def test_page(browser, server, page: str, width: int) -> None:
+    v = Visit(browser, server, page, width)
     try:
         v.open(page)
         _check_images(v)
         _check_math(v)
-        _check_links(v)
-        _check_download(v)
-        _check_tables(v)
-        if page == SCREENSHOT_PAGE:
-            ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        if width == 1280:  # the same links and buttons at every width
+            _check_links(v)
+            _check_download(v)
+        defects = _reader_defects(v, width)
+        DEFECTS[(page, width)] = defects
+        _screenshot(v, page, width)
+        if page == SCREENSHOT_PAGE and width == 1280:
             # the first figure and thesis-vs-rebuilt table in view (the README shows this screenshot)
             v.tab.evaluate(
                 "() => { const t = document.querySelector('table.hoverlib-card');"
@@ -246,7 +274,12 @@ def test_page(browser, server, page: str) -> None:
         v.close()
     if v.blocked:
         v.problems.append(f"{len(v.blocked)} request(s) to other hosts blocked: {sorted(set(v.blocked))[:5]}")
-    assert not v.problems, f"{page}:\n  " + "\n  ".join(v.problems)
+    for kind, found in sorted(defects.items()):
+        if kind not in REPORT_ONLY:
+            v.problems += [f"{kind}: {msg}" for msg in found[:12]]
+            if len(found) > 12:
+                v.problems.append(f"{kind}: ... {len(found) - 12} more")
+    assert not v.problems, f"{page} at {width} px:\n  " + "\n  ".join(v.problems)
 
 
 def test_index_redirects_to_the_landing_page(browser, server) -> None:
@@ -277,8 +310,58 @@ def test_search_finds_a_known_word(browser, server) -> None:
     assert not v.problems, "search.html:\n  " + "\n  ".join(v.problems)
 
 
+@pytest.mark.parametrize("word", ["transmission", "bulk modulus"])
+def test_search_results_show_no_raw_tex(browser, server, word: str) -> None:
+    """Result titles and snippets are plain text: a heading's or a paragraph's TeX reads as Unicode."""
+    v = Visit(browser, server, "search.html")
+    try:
+        v.open(f"search.html?q={word}")
+        v.tab.wait_for_function("() => document.querySelectorAll('#search-results li p').length > 0", timeout=30_000)
+        v.tab.wait_for_timeout(1500)  # snippets arrive one by one
+        texts = v.tab.evaluate(
+            "() => Array.from(document.querySelectorAll('#search-results li')).map(li => li.innerText)"
+        )
+    finally:
+        v.close()
+    raw = [t for t in texts if re.search(r"\\[A-Za-z]{2,}|\\[()]|\$[^$\s]", t)]
+    assert not raw, f"search {word!r}: raw TeX in {len(raw)} result(s): {[t[:160] for t in raw[:3]]}"
+
+
+def test_pdf_is_built_and_linked() -> None:
+    """The whole-book PDF beside the site (make pdf), linked from the download menu of every page."""
+    if not (SITE / PDF).exists():
+        if os.environ.get("CI"):
+            pytest.fail(f"{SITE / PDF} is missing: CI runs `make pdf` before the browser test", pytrace=False)
+        pytest.skip(f"{PDF} not built here (make pdf)")
+    linked = [p for p in PAGES if f'href="{PDF}"' in (SITE / p).read_text(encoding="utf-8")]
+    assert len(linked) == len(PAGES), f"pages without a link to {PDF}: {sorted(set(PAGES) - set(linked))[:5]}"
+
+
 def test_screenshot_saved() -> None:
     shot = ARTIFACTS / SCREENSHOT_PAGE.replace(".html", ".png")
     if SCREENSHOT_PAGE not in PAGES:
         pytest.skip(f"{SCREENSHOT_PAGE} is not built")
     assert shot.exists() and shot.stat().st_size > 10_000, f"no screenshot of {SCREENSHOT_PAGE} at {shot}"
+    missing = [
+        f"{p}-{w}" for p in PAGES for w in WIDTHS if not (ARTIFACTS / f"{p.removesuffix('.html')}-{w}.png").exists()
+    ]
+    assert not missing, f"no screenshot of {missing[:5]} in {ARTIFACTS}"
+
+
+def test_defect_summary_written() -> None:
+    """``defects.md``: per page and width, the count of each kind (the review's table); the run's last test."""
+    if not DEFECTS:
+        pytest.skip("no page was visited in this run")
+    kinds = sorted({k for d in DEFECTS.values() for k in d})
+    lines = ["| page | width | " + " | ".join(kinds) + " |", "|---|---|" + "---|" * len(kinds)]
+    for (page, width), d in sorted(DEFECTS.items()):
+        lines.append(
+            f"| {page.removesuffix('.html')} | {width} | " + " | ".join(str(len(d.get(k, []))) for k in kinds) + " |"
+        )
+    totals = {k: sum(len(d.get(k, [])) for d in DEFECTS.values()) for k in kinds}
+    lines.append("| all | | " + " | ".join(str(totals[k]) for k in kinds) + " |")
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    (ARTIFACTS / "defects.md").write_text("\n".join(lines) + "\n")
+    (ARTIFACTS / "defects.json").write_text(json.dumps({f"{p}@{w}": d for (p, w), d in DEFECTS.items()}, indent=1))
+    print("\n" + "\n".join(lines))
+    assert (ARTIFACTS / "defects.md").exists()

@@ -31,11 +31,31 @@ Inline scripts added after the builder starts
     sphinx-thebe's ``const THEBE_JS_URL``, which threw "Identifier
     'THEBE_JS_URL' has already been declared"). :func:`_dedupe_inline_scripts`
     normalises the stored file name so that Sphinx's own de-duplication works.
+Tagged multi-line equations
+    Sphinx wraps a display equation holding ``\\\\`` in ``split``, and MathJax
+    refuses a ``\\tag`` inside ``split``; such an equation is written as
+    ``split`` followed by its tag (:func:`_tag_outside_split`).
+Plain-text titles (:mod:`hoverbook_text`)
+    A page title holding mathematics is shown as Unicode text where nothing can
+    typeset it (browser tab, print header, search index); a cross-reference to a
+    heading with mathematics shows the heading's mathematics, typeset.
+Figures at 2x density
+    Every PNG of a notebook output gets the HTML ``width`` of its drawn size
+    (pixel width over the density that :mod:`hoverlib.ledger.plotting` saved it
+    at), which also makes Sphinx link it to the full-size file.
+``{row}`` (role) and the scorecard anchors
+    ``{row}`` with a ledger id (``ch5.t5_1.Q.h+5.a20``) links to the ledger row on the scorecard, at
+    :func:`hoverlib.ledger.report.row_anchor` of its id; an unknown id fails the build.
+Provenance (:mod:`hoverbook_provenance`)
+    ``{provenance}`` (directive) and every page's footer: hoverlib's version,
+    ``git describe``, the commit, the build date and the repository address.
 """
 
 from __future__ import annotations
 
 import re
+import struct
+import sys
 from collections import Counter
 from importlib import metadata
 from pathlib import Path
@@ -48,6 +68,10 @@ from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
 logger = logging.getLogger(__name__)
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from hoverbook_provenance import provenance, provenance_text  # noqa: E402
+from hoverbook_text import tex_to_text, text_with_math  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
 _TAG = re.compile(r"\\tag\*?\{([^}]*)\}")
@@ -66,6 +90,8 @@ class HoverlibFigure(SphinxDirective):
         "alt": directives.unchanged,
         "item": directives.unchanged,
         "evidence": directives.unchanged,
+        "density": directives.positive_int,
+        "fontpt": directives.unchanged,
     }
 
     def run(self) -> list[nodes.Node]:
@@ -73,6 +99,8 @@ class HoverlibFigure(SphinxDirective):
         node["alt"] = self.options.get("alt", "")
         node["item"] = self.options.get("item", "")
         node["evidence"] = self.options.get("evidence", "")
+        node["density"] = self.options.get("density", 1)
+        node["fontpt"] = self.options.get("fontpt", "")
         self.set_source_info(node)
         self.state.nested_parse(self.content, self.content_offset, node)
         if "name" not in self.options:
@@ -116,6 +144,10 @@ class JoinFigureCaptions(SphinxPostTransform):
             fig = nodes.figure("", classes=["hoverlib-figure"], ids=list(cap["ids"]), names=list(cap["names"]))
             if cap["evidence"]:
                 fig["classes"].append("evidence-" + cap["evidence"].replace(" ", "-"))
+            fig["hoverlib_density"] = cap.get("density", 1)
+            if cap.get("fontpt"):
+                # the smallest text of the drawing, in points at its drawn size (the browser test reads it)
+                fig["classes"].append("fontpt-" + str(cap["fontpt"]).replace(".", "-"))
             image["alt"] = cap["alt"] or caption.astext()
             wrapper = image.parent
             index = wrapper.index(image)
@@ -305,6 +337,226 @@ def _version(name: str) -> str:
         return "not installed"
 
 
+def _tag_outside_split(app: Sphinx, doctree: nodes.document) -> None:
+    """A tagged display equation with line breaks: ``split`` for the lines, the ``\\tag`` after it.
+
+    Sphinx's MathJax writer wraps any display holding ``\\\\`` in ``split`` (even a
+    matrix's rows), where MathJax reports "\\tag not allowed in split environment".
+    """
+    for node in doctree.findall(nodes.math_block):
+        text = node.astext()
+        if node.get("nowrap") or "\\\\" not in text or "\n\n" in text.strip():
+            continue
+        tags = list(_TAG.finditer(text))
+        if len(tags) != 1:
+            continue
+        body = (text[: tags[0].start()] + text[tags[0].end() :]).strip()
+        node.children = [nodes.Text(rf"\[\begin{{split}}{body}\end{{split}}{tags[0].group(0)}\]")]
+        node["nowrap"] = True
+
+
+def _title_parts(title: nodes.Node) -> list[tuple[bool, str]]:
+    """A title as (is_math, text) runs."""
+    parts = []
+    for n in title.findall(lambda n: isinstance(n, (nodes.math, nodes.Text))):
+        if isinstance(n, nodes.math):
+            parts.append((True, n.astext()))
+        elif not isinstance(n.parent, nodes.math):
+            parts.append((False, n.astext()))
+    return parts
+
+
+def _plain_title(title: nodes.Node) -> nodes.title:
+    return nodes.title("", "".join(tex_to_text(t) if m else t for m, t in _title_parts(title)))
+
+
+def _math_titles(app: Sphinx, doctree: nodes.document) -> None:
+    """Titles with mathematics: plain text for the page title, typeset parts for cross-references."""
+    env = app.env
+    docname = env.docname
+    for key in ("titles", "longtitles"):
+        title = getattr(env, key).get(docname)
+        if title is not None and any(isinstance(n, nodes.math) for n in title.findall()):
+            getattr(env, key)[docname] = _plain_title(title)
+    store = env.__dict__.setdefault("hoverbook_math_titles", {})
+    for title in doctree.findall(nodes.title):
+        if any(isinstance(n, nodes.math) for n in title.findall()):
+            store[title.astext()] = (docname, _title_parts(title))
+
+
+def _merge_math_titles(app: Sphinx, env, docnames, other) -> None:
+    env.__dict__.setdefault("hoverbook_math_titles", {}).update(getattr(other, "hoverbook_math_titles", {}))
+
+
+def _purge_math_titles(app: Sphinx, env, docname: str) -> None:
+    store = env.__dict__.setdefault("hoverbook_math_titles", {})
+    for key in [k for k, (d, _) in store.items() if d == docname]:
+        del store[key]
+
+
+class MathInReferences(SphinxPostTransform):
+    """A cross-reference to a heading with mathematics shows that mathematics typeset, not its TeX."""
+
+    default_priority = 20  # after the references are resolved (10)
+
+    def run(self, **kwargs) -> None:
+        store = getattr(self.env, "hoverbook_math_titles", {})
+        if not store:
+            return
+        for inline in list(self.document.findall(nodes.inline)):
+            if "std-ref" not in inline.get("classes", []) or inline.astext() not in store:
+                continue
+            _, parts = store[inline.astext()]
+            inline.children = []
+            for is_math, text in parts:
+                inline += nodes.math(text, text) if is_math else nodes.Text(text)
+
+
+def _png_width(path: Path) -> int | None:
+    try:
+        head = path.read_bytes()[:24]
+    except OSError:
+        return None
+    if head[:8] != b"\x89PNG\r\n\x1a\n":
+        return None
+    return struct.unpack(">I", head[16:20])[0]
+
+
+class ImageSizes(SphinxPostTransform):
+    """Each notebook PNG declares its drawn width (pixels over density), so Sphinx links it to full size."""
+
+    default_priority = 6  # after the figures are joined (5)
+
+    def run(self, **kwargs) -> None:
+        srcdir = Path(self.env.srcdir)
+        for image in self.document.findall(nodes.image):
+            if "width" in image or "scale" in image:
+                continue
+            uri = image.get("uri", "")
+            if uri.startswith(("http:", "https:", "data:")):
+                continue
+            px = _png_width(srcdir / uri)
+            if not px:
+                continue
+            fig = image.parent if isinstance(image.parent, nodes.figure) else None
+            density = float(fig.get("hoverlib_density", 1)) if fig is not None else 1.0
+            image["width"] = f"{round(px / density)}px"
+            image["classes"].append("hoverlib-image")
+
+
+def _row_role(name, rawtext, text, lineno, inliner, options=None, content=None):
+    """``{row}`ch5.t5_1.Q.h+5.a20``` -> the id as code, linked to its row on the scorecard."""
+    from sphinx.addnodes import pending_xref
+
+    from hoverlib.ledger.report import row_anchor
+
+    row_id = text.strip()
+    env = inliner.document.settings.env
+    if row_id not in _ledger_ids():
+        msg = inliner.reporter.warning(
+            f"{{row}}: {row_id!r} is not a ledger row id (data/thesis_values.csv)", line=lineno
+        )
+        return [nodes.literal(rawtext, row_id)], [msg]
+    ref = pending_xref(
+        "",
+        refdomain="std",
+        reftype="ref",
+        reftarget=row_anchor(row_id),
+        refexplicit=True,
+        refdoc=env.docname,
+        refwarn=True,
+    )
+    ref += nodes.literal(row_id, row_id, classes=["ledger-row"])
+    return [ref], []
+
+
+def _ledger_ids() -> frozenset[str]:
+    from hoverlib import ledger
+
+    return frozenset(ledger.load_ledger()["id"])
+
+
+def _row_labels(app: Sphinx, doctree: nodes.document) -> None:
+    """The scorecard's row anchors as labels, so that ``{row}`` references are checked by the build."""
+    if app.env.docname != "scorecard":
+        return
+    from hoverlib.ledger.report import row_anchor
+
+    std = app.env.get_domain("std")
+    for row_id in sorted(_ledger_ids()):
+        anchor = row_anchor(row_id)
+        std.anonlabels[anchor] = ("scorecard", anchor)
+        std.labels[anchor] = ("scorecard", anchor, row_id)
+
+
+def _provenance(app: Sphinx) -> dict[str, str]:
+    if not hasattr(app, "hoverbook_provenance"):
+        url = (app.config.html_theme_options or {}).get("repository_url", "") or ""
+        app.hoverbook_provenance = provenance(REPO, url)
+    return app.hoverbook_provenance
+
+
+class Provenance(SphinxDirective):
+    """The provenance of this build in one paragraph (version, describe, commit, date, repository)."""
+
+    def run(self) -> list[nodes.Node]:
+        p = _provenance(self.env.app)
+        para = nodes.paragraph(classes=["hoverlib-provenance"])
+        para += nodes.strong(text="This copy: ")
+        para += nodes.Text(provenance_text(p) + ".")
+        return [para]
+
+
+PDF_NAME = "book.pdf"
+
+
+def _page_context(app: Sphinx, pagename: str, templatename: str, context: dict, doctree) -> None:
+    """Plain-text <title>, provenance in the footer, the whole-book PDF in the download menu."""
+    if context.get("title"):
+        context["title"] = text_with_math(context["title"])
+    p = _provenance(app)
+    footer = context.get("theme_extra_footer", "") or ""
+    context["theme_extra_footer"] = footer + f'<p class="hoverlib-provenance">{provenance_text(p)}.</p>'
+    pathto = context.get("pathto")
+    for group in context.get("header_buttons", []):
+        if group.get("label") != "download-buttons" or pathto is None:
+            continue
+        for button in group["buttons"]:
+            if button.get("label") == "download-pdf-button":
+                button["text"] = "print this page"
+        group["buttons"].append(
+            {
+                "type": "link",
+                "url": pathto(PDF_NAME, 1),
+                "text": "whole book (.pdf)",
+                "tooltip": "The whole book as one PDF (make pdf)",
+                "icon": "fas fa-book",
+                "label": "download-book-pdf-button",
+            }
+        )
+
+
+def _plain_search_titles(app: Sphinx, exc) -> None:
+    """The search index's page and section titles as plain text (search results cannot typeset TeX)."""
+    if exc is not None or app.builder.name != "html":
+        return
+    import json
+
+    path = Path(app.outdir) / "searchindex.js"
+    if not path.exists():
+        return
+    text = path.read_text(encoding="utf-8")
+    head, _, rest = text.partition("(")
+    data = json.loads(rest.rstrip().rstrip(";").rstrip(")"))
+    data["titles"] = [text_with_math(t) for t in data["titles"]]
+    data["alltitles"] = {_plain_if_tex(k): v for k, v in data["alltitles"].items()}
+    path.write_text(head + "(" + json.dumps(data, ensure_ascii=False, separators=(",", ":")) + ")", encoding="utf-8")
+
+
+def _plain_if_tex(title: str) -> str:
+    return tex_to_text(title) if re.search(r"\\[A-Za-z]|[_^]", title) else title
+
+
 def setup(app: Sphinx) -> dict[str, object]:
     """Register the directives, the figure post-transform, the label titles and the script fix."""
     # MathJax on every page: thesis-vs-rebuilt tables carry math (units) in notebook HTML outputs,
@@ -319,7 +571,19 @@ def setup(app: Sphinx) -> dict[str, object]:
     app.add_directive("hoverlib-figure", HoverlibFigure)
     app.add_directive("scope-table", ScopeTable)
     app.add_directive("build-environment", BuildEnvironment)
+    app.add_directive("provenance", Provenance)
+    app.add_role("row", _row_role)
     app.add_post_transform(JoinFigureCaptions)
+    app.add_post_transform(ImageSizes)
+    app.add_post_transform(MathInReferences)
+    app.connect("doctree-read", _tag_outside_split)
     app.connect("doctree-read", _label_titles)
+    app.connect("doctree-read", _math_titles, priority=900)  # after Sphinx's title collector
+    app.connect("doctree-read", _row_labels)
+    app.connect("env-merge-info", _merge_math_titles)
+    app.connect("env-purge-doc", _purge_math_titles)
+    app.connect("html-page-context", _page_context, priority=600)  # after the theme's header buttons (501)
+    app.connect("build-finished", _plain_search_titles)
+
     app.connect("env-updated", _dedupe_inline_scripts)
     return {"version": "1.0", "parallel_read_safe": True, "parallel_write_safe": True}

@@ -27,6 +27,15 @@ of one axes that share a marker and a line style must differ clearly in
 lightness (:func:`greyscale_problems`). Either rule broken raises
 ``ValueError`` naming the axes and the lines.
 
+Figures are saved for the width they are shown at: a PNG at :data:`DENSITY`
+times the CSS pixel density (:data:`DPI` dots per inch, so that a figure of 7
+inches is declared 672 CSS pixels wide and drawn with 1344), and no text below
+:data:`MIN_FONT_PT` points at that size (smaller text is raised to it). The
+page declares the drawn width (the book's extension reads it from the PNG) and
+links the image to its full-size file. A figure wider than the text column
+(:data:`COLUMN_INCHES`) is shrunk by the browser, and its text with it: draw it
+narrower, or stack its panels.
+
 Only text (the caption) and the PNG go into the notebook, so nbval compares
 the caption and never the pixels.
 """
@@ -40,7 +49,27 @@ import re
 from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 
-__all__ = ["EVIDENCE", "caption_text", "greyscale_problems", "figure", "thesis_figure"]
+__all__ = [
+    "EVIDENCE",
+    "DENSITY",
+    "DPI",
+    "MIN_FONT_PT",
+    "COLUMN_INCHES",
+    "caption_text",
+    "greyscale_problems",
+    "readable_text",
+    "figure",
+    "thesis_figure",
+]
+
+#: device pixels per CSS pixel of a saved PNG (a 2x, "retina", image)
+DENSITY = 2
+#: dots per inch of a saved PNG: CSS's 96 pixels per inch at DENSITY, so points in the figure are points on the page
+DPI = 96 * DENSITY
+#: the smallest text a figure may carry, in points at its drawn (declared) size
+MIN_FONT_PT = 9.0
+#: the width of the book's text column at a 1280 px window, in inches at 96 CSS px per inch (672 px)
+COLUMN_INCHES = 7.0
 
 EVIDENCE = {
     "thesis data": "rebuilt from the thesis's data",
@@ -83,6 +112,20 @@ def greyscale_problems(fig: Figure) -> list[str]:
     return problems
 
 
+def readable_text(fig: Figure, min_pt: float = MIN_FONT_PT) -> float:
+    """Raise every visible text of ``fig`` below ``min_pt`` points to ``min_pt``; return the smallest size left."""
+    from matplotlib.text import Text
+
+    sizes = []
+    for t in fig.findobj(Text):
+        if not t.get_visible() or not t.get_text().strip():
+            continue
+        if t.get_fontsize() < min_pt:
+            t.set_fontsize(min_pt)
+        sizes.append(float(t.get_fontsize()))
+    return min(sizes) if sizes else min_pt
+
+
 def _check_figure(fig: Figure) -> None:
     if not isinstance(fig, Figure):
         raise ValueError(f"expected a matplotlib Figure, got {type(fig).__name__}")
@@ -123,13 +166,14 @@ def _show(fig: Figure, caption: str, name: str, alt: str | None, item: str | Non
     if "\n" in caption or "```" in caption:
         raise ValueError("a caption is one paragraph without code fences")
     alt = (alt or re.sub(r"[*_`$\\{}]", "", caption)).replace("\n", " ")
-    options = [f":name: {name}", f":alt: {alt}"]
+    smallest = readable_text(fig)
+    options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}", f":fontpt: {smallest:.1f}"]
     if item:
         options.insert(1, f":item: {item}")
         options.insert(2, f":evidence: {evidence}")
     directive = "```{hoverlib-figure}\n" + "\n".join(options) + "\n" + caption + "\n```"
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight")  # as the inline backend does, whatever its configuration
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")  # tight, as the inline backend saves
     png = base64.b64encode(buf.getvalue()).decode("ascii")
     display({"image/png": png, "text/plain": repr(fig)}, raw=True)
     plt.close(fig)  # shown once, here; the inline backend would show it again at the end of the cell

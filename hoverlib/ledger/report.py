@@ -41,9 +41,17 @@ __all__ = [
     "fmt_bound",
     "fmt_count",
     "unit_tex",
+    "label_html",
+    "row_anchor",
     "CardTable",
     "format_card",
     "compare",
+    "WideTable",
+    "wide_table",
+    "ScorecardView",
+    "scorecard_view",
+    "CountsTable",
+    "counts_table",
 ]
 
 
@@ -226,12 +234,102 @@ def unit_tex(unit: str) -> str:
     return tex.replace("%", r"\%").replace("*", r"\,").replace(" ", r"\,")
 
 
-def _short(text: str, limit: int = 56) -> str:
-    text = " ".join(text.split())
-    if len(text) <= limit:
-        return text
-    cut = text[:limit].rsplit(" ", 1)[0].rstrip(",;:")
-    return cut + " …"
+_GREEK = ("alpha beta gamma delta epsilon zeta eta theta lambda mu nu xi pi rho sigma tau phi chi psi omega "
+          "Gamma Delta Theta Lambda Sigma Phi Psi Omega").split()  # fmt: skip
+_GREEK_RE = "|".join(sorted(_GREEK, key=len, reverse=True))
+#: ASCII maths in ledger text: a Greek name or symbol with a subscript (P_c, tau_C1, G_alphaL), a power
+#: (s^2, |M|^2), or a Greek name alone
+_ASCII_MATH = re.compile(
+    rf"(?<![A-Za-z\\])(?:(?:{_GREEK_RE}|[A-Za-z])_[A-Za-z0-9]+|(?:\|[A-Za-z ]+\||[A-Za-z0-9.]*[A-Za-z)])\^-?\d+"
+    rf"|(?:{_GREEK_RE}))(?![A-Za-z0-9])"
+)
+
+
+def _tex_of(token: str) -> str:
+    def greek(t: str) -> str:
+        return re.sub(rf"({_GREEK_RE})", r"\\\1 ", t).strip()
+
+    m = re.fullmatch(r"(.+?)_([A-Za-z0-9]+)", token)
+    if m:
+        return f"{greek(m[1])}_{{{greek(m[2])}}}"
+    m = re.fullmatch(r"(.+)\^(-?\d+)", token)
+    if m:
+        return f"{greek(m[1])}^{{{m[2]}}}"
+    return greek(token)
+
+
+def label_html(text: str) -> str:
+    """Ledger text (a quantity, a source) as HTML, its ASCII maths typeset by MathJax.
+
+    ``"tau_C1 = v_1 tau_C"`` -> ``\\(\\tau_{C1}\\) = \\(v_{1}\\) \\(\\tau_{C}\\)``, each span of
+    class ``math`` (the book's pages typeset it); the rest of the text is escaped.
+
+    >>> label_html("P_c < 1").replace("math notranslate nohighlight", "math")
+    '<span class="math">\\\\(P_{c}\\\\)</span> &lt; 1'
+    """
+    out, last = [], 0
+    text = " ".join(str(text).split())
+    for m in _ASCII_MATH.finditer(text):
+        out.append(html.escape(text[last : m.start()]))
+        out.append(f'<span class="math notranslate nohighlight">\\({html.escape(_tex_of(m.group(0)))}\\)</span>')
+        last = m.end()
+    out.append(html.escape(text[last:]))
+    return "".join(out)
+
+
+def row_anchor(row_id: str) -> str:
+    """The scorecard's HTML anchor of ledger row ``row_id``: ``scorecard.html#<anchor>`` lands on the row.
+
+    Letters, digits, ``_`` and ``.`` stand for themselves; ``-`` is ``-m``, ``+`` is ``-p`` and any
+    other character ``-x`` and its four hex digits, so the mapping is injective (one anchor, one id):
+
+    >>> row_anchor("ch5.t5_1.Q.h+5.a20"), row_anchor("ch5.t5_1.Q.h-5.a20")
+    ('row-ch5.t5_1.Q.h-p5.a20', 'row-ch5.t5_1.Q.h-m5.a20')
+    """
+    if not isinstance(row_id, str) or not row_id:
+        raise ValueError(f"a ledger row id is a non-empty string, got {row_id!r}")
+
+    def esc(c: str) -> str:
+        if re.fullmatch(r"[A-Za-z0-9_.]", c):
+            return c
+        return {"-": "-m", "+": "-p"}.get(c, f"-x{ord(c):04x}")
+
+    return "row-" + "".join(esc(c) for c in row_id)
+
+
+_NUM = re.compile(r"[-+−]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _one_notation(cells: list[str]) -> list[str]:
+    """A column's plain numbers in one notation: all scientific when any is, else as given."""
+    plain = [bool(_NUM.fullmatch(c)) for c in cells]
+    sci = [p and "e" in c.lower() for p, c in zip(plain, cells, strict=True)]
+    if not any(sci) or all(s for s, p in zip(sci, plain, strict=True) if p):
+        return cells
+    out = []
+    for c, p, e in zip(cells, plain, sci, strict=True):
+        if p and not e and float(c) != 0:
+            out.append(f"{float(c):.{sig_figs(c.lstrip('-+−')) - 1}e}")
+        else:
+            out.append(c)
+    return out
+
+
+def _number_html(cell: str) -> str:
+    """A number for the page: scientific notation as ``4.44×10⁻⁵`` (in a ``<sup>``), the tolerance set apart."""
+    value, sep, pm = cell.partition(" ± ")
+
+    def sci(v: str) -> str:
+        m = re.fullmatch(r"([-+−]?[\d.]+)[eE]([-+]?)0*(\d+)", v)
+        if not m:
+            return html.escape(v)
+        sign = "−" if m[2] == "-" else ""
+        return f"{m[1]}×10<sup>{sign}{m[3]}</sup>"
+
+    out = sci(value)
+    if sep:
+        out += f'<span class="pm"> ± {sci(pm)}</span>'
+    return out
 
 
 class CardTable(pd.DataFrame):
@@ -239,11 +337,15 @@ class CardTable(pd.DataFrame):
 
     It is a plain :class:`pandas.DataFrame` for code and for its text form. Its
     HTML form (``_repr_html_``, what a notebook page shows) keeps the verdict in
-    view: the source and a shortened quantity in the first column (the full
-    description, the ledger id and the evidence class in a tooltip), the unit
-    as math, then thesis, rebuilt, error, tolerance and status. The evidence
-    column appears only when the rows mix evidence classes. Widths come from
-    ``book/_static/hoverlib.css`` (class ``hoverlib-card``).
+    view: the source and the full quantity in the first column (wrapped, its
+    ASCII maths typeset; the ledger id and evidence class also in a tooltip),
+    the unit as math, then thesis, rebuilt, error, tolerance and status, the
+    numbers never broken and each column in one notation. The evidence column
+    appears only when the rows mix evidence classes. Each row carries the
+    anchor :func:`row_anchor` of its id and its status and evidence as data
+    attributes (the scorecard's filter). Styles: ``book/_static/hoverlib.css``
+    (class ``hoverlib-card``); on a narrow screen the table scrolls in its box
+    with the first column in view.
     """
 
     @property
@@ -251,35 +353,48 @@ class CardTable(pd.DataFrame):
         return pd.DataFrame
 
     def _repr_html_(self) -> str:
-        mixed = self["evidence"].nunique() > 1 if "evidence" in self else False
-        cols = ["quantity", "unit", "thesis", "rebuilt", "error", "tolerance"] + (["evidence"] if mixed else [])
-        cols.append("status")
-        heads = {"tolerance": "tol.", "evidence": "evidence"}
-        out = ['<table class="hoverlib-card' + (" mixed-evidence" if mixed else "") + '">', "<thead><tr>"]
-        out += [f'<th class="c-{c}">{heads.get(c, c)}</th>' for c in cols]
-        out.append("</tr></thead><tbody>")
-        for rid, r in zip(self.index, self.to_dict("records"), strict=True):
-            status = str(r["status"])
-            css = "fails" if status.endswith("(FAILS)") else re.sub(r"[^a-z]+", "-", status.lower()).strip("-")
-            tip = f"{rid} · {r['source']} · {' '.join(str(r['quantity']).split())} · evidence: {r['evidence']}"
-            out.append(f'<tr class="s-{css}">')
-            for c in cols:
-                if c == "quantity":
-                    cell = (
-                        f'<span class="src">{html.escape(str(r["source"]))}</span> '
-                        f'<span class="q">{html.escape(_short(str(r["quantity"])))}</span>'
-                    )
-                    out.append(f'<td class="c-quantity" title="{html.escape(tip, quote=True)}">{cell}</td>')
-                elif c == "unit":
-                    tex = unit_tex(str(r["unit"]))
-                    # class "math": MathJax typesets it inside the book's tex2jax_ignore sections, as Sphinx's own math
-                    math = '<span class="math notranslate nohighlight">\\(' + tex + "\\)</span>" if tex else ""
-                    out.append(f'<td class="c-unit">{math}</td>')
-                else:
-                    out.append(f'<td class="c-{c}">{html.escape(str(r[c]))}</td>')
-            out.append("</tr>")
-        out.append("</tbody></table>")
-        return "".join(out)
+        return card_html(self)
+
+
+_NUMERIC = ("thesis", "rebuilt", "error")
+
+
+def card_html(table: pd.DataFrame, *, anchors: bool = True) -> str:
+    """The HTML of a formatted card (:func:`format_card`), in its scroll box; see :class:`CardTable`."""
+    mixed = table["evidence"].nunique() > 1 if "evidence" in table else False
+    cols = ["quantity", "unit", "thesis", "rebuilt", "error", "tolerance"] + (["evidence"] if mixed else [])
+    cols.append("status")
+    heads = {"tolerance": "tol.", "evidence": "evidence"}
+    records = table.to_dict("records")
+    shown = {c: _one_notation([str(r[c]) for r in records]) for c in _NUMERIC}
+    out = ['<div class="hoverlib-scroll"><table class="hoverlib-card' + (" mixed-evidence" if mixed else "") + '">']
+    out.append("<thead><tr>" + "".join(f'<th class="c-{c}">{heads.get(c, c)}</th>' for c in cols))
+    out.append("</tr></thead><tbody>")
+    for i, (rid, r) in enumerate(zip(table.index, records, strict=True)):
+        status = str(r["status"])
+        css = "fails" if status.endswith("(FAILS)") else re.sub(r"[^a-z]+", "-", status.lower()).strip("-")
+        tip = f"{rid} · {r['source']} · {' '.join(str(r['quantity']).split())} · evidence: {r['evidence']}"
+        attrs = f' id="{row_anchor(str(rid))}"' if anchors else ""
+        plain_status = status.removesuffix(" (FAILS)")
+        attrs += f' data-status="{html.escape(plain_status)}" data-evidence="{html.escape(str(r["evidence"]))}"'
+        out.append(f'<tr class="s-{css}"{attrs}>')
+        for c in cols:
+            if c == "quantity":
+                src, q = label_html(r["source"]), label_html(r["quantity"])
+                cell = f'<span class="src">{src}</span> <span class="q">{q}</span>'
+                out.append(f'<td class="c-quantity" title="{html.escape(tip, quote=True)}">{cell}</td>')
+            elif c == "unit":
+                tex = unit_tex(str(r["unit"]))
+                # class "math": MathJax typesets it inside the book's tex2jax_ignore sections, as Sphinx's own math
+                math = '<span class="math notranslate nohighlight">\\(' + tex + "\\)</span>" if tex else ""
+                out.append(f'<td class="c-unit">{math}</td>')
+            elif c in _NUMERIC:
+                out.append(f'<td class="c-{c}">{_number_html(shown[c][i])}</td>')
+            else:
+                out.append(f'<td class="c-{c}">{html.escape(str(r[c]))}</td>')
+        out.append("</tr>")
+    out.append("</tbody></table></div>")
+    return "".join(out)
 
 
 def _judged_cells(cr: dict, printed: str, extra_digits: int) -> tuple[str, str, str]:
@@ -301,5 +416,238 @@ def _judged_cells(cr: dict, printed: str, extra_digits: int) -> tuple[str, str, 
         q_tol = min(quantum(tol_abs), quantum(rebuilt))  # never fewer than one significant figure
         q_fig = 10.0 ** (math.floor(math.log10(abs(rebuilt))) - (sig_figs(printed) + extra_digits) + 1)
         if q_tol > q_fig:
-            return fmt_quantum(rebuilt, q_tol), err, tol_s
+            shown = fmt_quantum(rebuilt, q_tol)
+            if thesis != 0 and q_tol > _printed_quantum(thesis, printed):
+                # fewer digits than the thesis prints: the tolerance beside it says why ("2.3 ± 0.35")
+                shown += f" ± {fmt_sig(tol_abs, 2)}"
+            return shown, err, tol_s
     return by_figures, err, tol_s
+
+
+def _printed_quantum(value: float, printed: str) -> float:
+    """The last printed digit's place of ``printed`` (the thesis's resolution)."""
+    return 10.0 ** (math.floor(math.log10(abs(value))) - sig_figs(printed) + 1)
+
+
+# --------------------------------------------------------------------------- wide tables
+
+
+class WideTable(pd.DataFrame):
+    """A table too wide for the text column, shown as column groups that each fit (:func:`wide_table`).
+
+    A plain :class:`pandas.DataFrame` for code and for its text form; its HTML
+    shows the columns in groups of at most ``max_columns`` (or the groups
+    given), each a table of its own that repeats the index as its first column,
+    with a caption naming the columns it holds.
+    """
+
+    _metadata = ["hoverlib_groups"]
+
+    @property
+    def _constructor(self):
+        return pd.DataFrame
+
+    def _repr_html_(self) -> str:
+        groups = self.hoverlib_groups
+        out = []
+        for k, cols in enumerate(groups):
+            part = pd.DataFrame(self[cols])
+            if len(groups) > 1:
+                names = ", ".join(str(c) for c in cols)
+                out.append(f'<p class="hoverlib-wide-caption">({k + 1}/{len(groups)}) {label_html(names)}</p>')
+            body = part.to_html(classes=["hoverlib-wide", "dataframe"], border=0, na_rep="—", escape=True)
+            out.append(f'<div class="hoverlib-scroll">{body}</div>')
+        return "".join(out)
+
+
+def wide_table(
+    df: pd.DataFrame,
+    *,
+    max_columns: int = 5,
+    groups: list[list[str]] | None = None,
+    pair_sep: str | None = None,
+    pair_names: tuple[str, str] = ("printed", "rebuilt"),
+) -> WideTable:
+    """``df`` shown so that it fits the text column: column groups, and printed/rebuilt pairs on two rows.
+
+    Parameters
+    ----------
+    df : DataFrame
+        The table (its index is repeated as the first column of every group).
+    max_columns : int
+        Columns per group when ``groups`` is not given (the column holds about
+        five numeric columns beside a label at a desktop width).
+    groups : list of lists of column names, optional
+        Explicit groups (every column exactly once).
+    pair_sep : str, optional
+        Cells holding ``"printed<sep>rebuilt"`` (such as ``"0.553 | 0.556"``) are split
+        into two rows, ``pair_names``, under each index entry, so that no cell
+        holds two numbers.
+
+    Raises
+    ------
+    ValueError
+        for a group naming an unknown column, a column in no or two groups,
+        ``max_columns < 1``, or a paired cell without ``pair_sep``.
+    """
+    if max_columns < 1:
+        raise ValueError(f"wide_table: max_columns must be at least 1, got {max_columns}")
+    if pair_sep is not None:
+        df = _split_pairs(df, pair_sep, pair_names)
+    cols = list(df.columns)
+    if groups is None:
+        groups = [cols[i : i + max_columns] for i in range(0, len(cols), max_columns)]
+    flat = [c for g in groups for c in g]
+    unknown = [c for c in flat if c not in cols]
+    if unknown:
+        raise ValueError(f"wide_table: groups name columns {unknown} that the table does not have")
+    if sorted(map(str, flat)) != sorted(map(str, cols)):
+        raise ValueError(f"wide_table: every column must be in exactly one group; groups {groups}, columns {cols}")
+    out = WideTable(df)
+    out.hoverlib_groups = [list(g) for g in groups]
+    return out
+
+
+def _split_pairs(df: pd.DataFrame, sep: str, names: tuple[str, str]) -> pd.DataFrame:
+    rows, index = [], []
+    for key, r in df.iterrows():
+        first, second = {}, {}
+        for c, v in r.items():
+            parts = str(v).split(sep)
+            if len(parts) != 2:
+                raise ValueError(f"wide_table: cell {key!r}/{c!r} = {v!r} is not 'printed{sep}rebuilt'")
+            first[c], second[c] = parts[0].strip(), parts[1].strip()
+        rows += [first, second]
+        index += [(key, names[0]), (key, names[1])]
+    out = pd.DataFrame(rows, columns=df.columns)
+    out.index = pd.MultiIndex.from_tuples(index, names=[df.index.name, ""])
+    return out
+
+
+# --------------------------------------------------------------------------- the scorecard, navigable
+
+_SECTION = re.compile(r"(?:Tables?|Eqs?|Figs?|App|§)\s?[A-G]?[\d.]*\d[a-z]?|App [A-G]|§[\d.]+")
+
+
+def _section(source: str) -> str:
+    m = _SECTION.search(str(source))
+    return m.group(0).rstrip(".") if m else "other"
+
+
+def _chapter_name(chapter: str) -> str:
+    c = str(chapter)
+    return f"Chapter {c}" if c.isdigit() else f"Appendix {c}"
+
+
+def _group_id(*parts: str) -> str:
+    return "sc-" + row_anchor("/".join(parts)).removeprefix("row-")
+
+
+class ScorecardView:
+    """Every ledger row, grouped by chapter and section, with anchors and a status/evidence filter.
+
+    The HTML (``_repr_html_``) is an index of the chapters, a filter form
+    (``book/_static/hoverlib.js`` fills and shows it; ``?status=...&evidence=...``
+    preselects) and per chapter a heading, per section a sub-heading and one
+    :class:`CardTable`; every row has the anchor :func:`row_anchor` of its id.
+    The text form is the formatted card.
+    """
+
+    def __init__(self, card: pd.DataFrame, table: pd.DataFrame) -> None:
+        self.card, self.table = card, table
+
+    def __repr__(self) -> str:
+        return repr(pd.DataFrame(self.table))
+
+    def groups(self) -> list[tuple[str, list[tuple[str, list[str]]]]]:
+        """``[(chapter, [(section, [row ids])])]`` in the card's order of chapters and first appearance."""
+        chapters: dict[str, dict[str, list[str]]] = {}
+        for rid, chapter, source in zip(self.card["id"], self.card["chapter"], self.card["source"], strict=True):
+            chapters.setdefault(str(chapter), {}).setdefault(_section(source), []).append(rid)
+        order = sorted(chapters, key=lambda c: (not c.isdigit(), int(c) if c.isdigit() else 0, c))
+        return [(c, list(chapters[c].items())) for c in order]
+
+    def _repr_html_(self) -> str:
+        groups = self.groups()
+        out = ['<div class="hoverlib-scorecard">']
+        out.append(
+            '<form class="hoverlib-filter" hidden><label>status <select name="status"><option value="">all'
+            '</option></select></label> <label>evidence <select name="evidence"><option value="">all</option>'
+            '</select></label> <button type="reset">show every row</button> <output></output></form>'
+        )
+        out.append('<ul class="hoverlib-scorecard-index">')
+        for chapter, sections in groups:
+            n = sum(len(ids) for _, ids in sections)
+            out.append(f'<li><a href="#{_group_id(chapter)}">{_chapter_name(chapter)}</a> ({n})</li>')
+        out.append("</ul>")
+        for chapter, sections in groups:
+            out.append(f'<section data-group="" id="{_group_id(chapter)}"><h3>{_chapter_name(chapter)}</h3>')
+            for section, ids in sections:
+                out.append(f'<div data-group="" id="{_group_id(chapter, section)}">')
+                out.append(f"<h4>{html.escape(section)} <small>({len(ids)} rows)</small></h4>")
+                out.append(card_html(self.table.loc[ids]))
+                out.append("</div>")
+            out.append("</section>")
+        out.append("</div>")
+        return "".join(out)
+
+
+def scorecard_view(card: pd.DataFrame, *, extra_digits: int = 1) -> ScorecardView:
+    """The whole scorecard for a page: :class:`ScorecardView` of ``card`` (from ``replication.check_all``)."""
+    for col in ("id", "chapter", "source"):
+        if col not in card:
+            raise ValueError(f"scorecard_view: the card has no {col!r} column (pass replication.check_all()[0])")
+    return ScorecardView(card, format_card(card, extra_digits=extra_digits))
+
+
+class CountsTable(pd.DataFrame):
+    """Replication counts (:func:`counts_table`): a plain DataFrame whose HTML links each count to its rows."""
+
+    _metadata = ["hoverlib_link", "hoverlib_rows"]
+
+    @property
+    def _constructor(self):
+        return pd.DataFrame
+
+    def _repr_html_(self) -> str:
+        return _counts_html(pd.DataFrame(self), self.hoverlib_link, self.hoverlib_rows)
+
+
+def counts_table(counts: pd.DataFrame, *, link: str | None = "scorecard.html", rows: str = "evidence") -> CountsTable:
+    """Counts (``replication.summary()``, or a chapter-by-status crosstab) for a page, each count linked to its rows.
+
+    In the HTML, statuses are the rows (so the table is narrow) and the rows of
+    ``counts`` (evidence classes, or chapters with ``rows="chapter"``) the
+    columns. With ``link`` (the scorecard's address, ``""`` on the scorecard
+    itself) a count links to ``<link>?status=...&evidence=...`` (the
+    scorecard's filter), a chapter's count to that chapter's heading there.
+    """
+    if rows not in ("evidence", "chapter"):
+        raise ValueError(f"counts_table: rows must be 'evidence' or 'chapter', got {rows!r}")
+    out = CountsTable(counts)
+    out.hoverlib_link, out.hoverlib_rows = link, rows
+    return out
+
+
+def _counts_html(counts: pd.DataFrame, link: str | None, rows: str) -> str:
+    from urllib.parse import urlencode
+
+    t = counts.T
+    out = ['<div class="hoverlib-scroll"><table class="hoverlib-counts dataframe"><thead><tr><th>status</th>']
+    out += [f"<th>{html.escape(_chapter_name(c) if rows == 'chapter' and c != 'all' else str(c))}</th>" for c in t]
+    out.append("</tr></thead><tbody>")
+    for status, r in t.iterrows():
+        out.append(f"<tr><th>{html.escape(str(status))}</th>")
+        for col, n in r.items():
+            text = f"{int(n)}"
+            if link is not None and int(n):
+                q = {} if status == "all" else {"status": status}
+                if rows == "evidence" and col != "all":
+                    q["evidence"] = col
+                anchor = f"#{_group_id(str(col))}" if rows == "chapter" and col != "all" else ""
+                url = f"{link}?{urlencode(q)}{anchor}" if q else f"{link}{anchor or '#'}"
+                text = f'<a href="{html.escape(url, quote=True)}">{text}</a>'
+            out.append(f'<td class="num">{text}</td>')
+        out.append("</tr>")
+    out.append("</tbody></table></div>")
+    return "".join(out)
