@@ -7,7 +7,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: book test test-portable outputs scorecard lint bench browser-test chromium clean lab whatif
+.PHONY: book pdf pdf-tools test test-portable outputs scorecard lint bench browser-test chromium clean lab whatif
 
 $(STAMP): environment.txt pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -27,6 +27,23 @@ book: $(STAMP)
 	$(BIN)/jupyter-book build book -n -W --keep-going
 	$(BIN)/python tools/check_offline.py book/_build/html
 	@echo "book: book/_build/html/index.html"
+
+## make pdf: the whole book as one PDF, book/_build/pdf/book.pdf, copied into the site as book.pdf (every
+## page's download menu links it). The single-page HTML build of the same executed notebooks (jupyter-cache,
+## as make book) is printed by Debian's Chromium (tools/print_pdf.py: title page with the provenance, contents
+## with page numbers, page numbers in the footer, bookmarks); it fails on a missing chapter, a MathJax error
+## or a missing image, and reads the PDF back with poppler's pdftotext.
+pdf: $(STAMP) chromium pdf-tools
+	$(BIN)/python tools/cache_key.py $(CACHE)
+	$(BIN)/python tools/execute_cache.py $(CACHE)
+	rm -rf book/_build/singlehtml
+	$(BIN)/jupyter-book build book --builder singlehtml -n -W --keep-going
+	$(BIN)/python tools/print_pdf.py book/_build/singlehtml book/_build/pdf/book.pdf
+	if [ -d book/_build/html ]; then cp book/_build/pdf/book.pdf book/_build/html/book.pdf; fi
+
+## make pdf-tools: Debian's poppler-utils (pdftotext) for make pdf's check, installed with apt-get when missing
+pdf-tools:
+	command -v pdftotext >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq poppler-utils; }
 
 ## make test: unit, data and ledger tests plus nbval over every notebook, one pytest run, on
 ## $(WORKERS) processes (pytest-xdist; --dist loadfile keeps each notebook's cells in order on one
@@ -75,8 +92,9 @@ bench: $(STAMP)
 chromium:
 	test -x /usr/bin/chromium || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; }
 
-## make browser-test: every page of the built site (make book first) in headless Chromium
-## (Debian's chromium, /usr/bin/chromium); not part of make test
+## make browser-test: every page of the built site (make book first; make pdf for the whole-book link) in
+## headless Chromium (Debian's chromium, /usr/bin/chromium) at 1280 and 390 px; screenshots and the defect
+## counts (defects.md) in book/_build/browser/; not part of make test
 browser-test: $(STAMP)
 	test -f book/_build/html/index.html || { echo "browser-test: run make book first" >&2; exit 1; }
 	$(BIN)/python -m pytest tests_browser -p no:cacheprovider

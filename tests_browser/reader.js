@@ -83,7 +83,7 @@
       for (let n = walker.nextNode(); n; n = walker.nextNode()) {
         if (n.parentElement.closest("mjx-container, code, pre")) continue;
         const s = n.nodeValue;
-        for (const mm of s.matchAll(/[−\-+]?\d[\d.,]*(?:[eE][+\-]?\d+)?(?:\s?±\s?\d[\d.]*(?:[eE][+\-]?\d+)?)?/g)) {
+        for (const mm of s.matchAll(/(?<![\w.\-−])[−\-+]?\d[\d.,]*\d(?:[eE][+\-]?\d+)?(?:\s?±\s?\d[\d.]*(?:[eE][+\-]?\d+)?)?/g)) {
           if (mm[0].length > 2 && lines(n, mm.index, mm.index + mm[0].length) > 1) add("number-broken", `"${mm[0]}" in "${short(cell.textContent).slice(0, 50)}"`);
         }
         for (const mm of s.matchAll(/[A-Za-z]{3,}/g)) {
@@ -92,7 +92,7 @@
       }
       const ct = strip(cell).textContent.trim();
       if (/(…|\.\.\.)$/.test(ct) || (getComputedStyle(cell).textOverflow === "ellipsis" && cell.scrollWidth > cell.clientWidth)) add("label-ellipsed", short(ct).slice(-60));
-      if (ASCII_MATH.test(ct) && !cell.querySelector("code")) add("ascii-math", short(ct).slice(0, 70));
+      if (ASCII_MATH.test(ct) && !cell.querySelector("code")) add(t.classList.contains("hoverlib-card") ? "ascii-math" : "ascii-math-other", short(ct).slice(0, 70));
     });
   });
 
@@ -100,7 +100,8 @@
   article.querySelectorAll("img").forEach((img) => {
     if (!shown(img) || !img.naturalWidth) return;
     const src = (img.getAttribute("src") || "").split("/").pop();
-    const declared = parseFloat(img.getAttribute("width")) || img.naturalWidth;
+    // the drawn width the HTML declares: its width attribute, or the width docutils writes as inline style
+    const declared = parseFloat(img.getAttribute("width")) || parseFloat(img.style.width) || img.naturalWidth;
     const w = img.getBoundingClientRect().width;
     const a = img.closest("a[href]");
     if (!a || !a.getAttribute("href").endsWith(src)) add("figure-no-link", `${src.slice(0, 16)} is not linked to its full-size file`);

@@ -41,51 +41,26 @@ FOOTER = (
 )
 HEADER = '<div style="font-size:8px; width:100%; padding:0 15mm; color:#444;"><span class="title"></span></div>'
 
-PREPARE_JS = r"""
-(pages) => {
-  const problems = [];
-  const main = document.querySelector('article.bd-article') || document.querySelector('main');
-  // each page of the book starts on a new sheet; note which are present
-  const titles = [];
-  for (const page of pages) {
-    const marker = document.getElementById('document-' + page);
-    const section = page === pages[0] ? main.querySelector('section') : marker && marker.nextElementSibling;
-    const h1 = section && section.querySelector('h1');
-    if (!h1) { problems.push(`page ${page}: not in the single-page build (no heading)`); continue; }
-    if (page !== pages[0]) section.style.breakBefore = 'page';
-    titles.push([page, h1.id || section.id, h1.innerText.replace(/#$/, '').trim()]);
-  }
-  document.querySelectorAll('mjx-merror').forEach((e) => problems.push('MathJax error: ' + (e.getAttribute('data-mjx-error') || e.textContent).slice(0, 80)));
-  const c = main.cloneNode(true);
-  c.querySelectorAll('pre, code, .highlight, mjx-container, script, style').forEach((e) => e.remove());
-  const raw = (c.innerText.match(/\$\$|\\begin\{|\\\[/g) || []).length;
-  if (raw) problems.push(`${raw} display equation(s) left as raw TeX`);
-  const broken = Array.from(document.images).filter((i) => !(i.complete && i.naturalWidth > 0)).map((i) => i.getAttribute('src'));
-  broken.forEach((s) => problems.push('image did not load: ' + s));
-  // the title page: the book's title, the provenance line, the contents
-  const prov = document.querySelector('.hoverlib-provenance');
-  const front = document.createElement('section');
-  front.className = 'hoverlib-title-page';
-  front.innerHTML = `<h1 class="hoverlib-book-title"></h1><p class="hoverlib-book-author"></p><p class="hoverlib-book-prov"></p><h2>Contents</h2><ol class="hoverlib-pdf-toc"></ol>`;
-  front.querySelector('h1').textContent = document.title.split(' — ').slice(0, 2).join(' — ').replace(/ &#8212;.*/, '');
-  front.querySelector('.hoverlib-book-author').textContent = 'The heave-control replication team';
-  front.querySelector('.hoverlib-book-prov').textContent = prov ? prov.innerText : 'provenance missing';
-  if (!prov) problems.push('no provenance line in the single-page build');
-  const toc = front.querySelector('ol');
-  for (const [, id, title] of titles) {
-    const li = document.createElement('li'); const a = document.createElement('a');
-    a.href = '#' + id; a.textContent = title; li.appendChild(a); toc.appendChild(li);
-  }
-  front.style.breakAfter = 'page';
-  main.insertBefore(front, main.firstChild);
-  return {problems, titles, images: document.images.length, equations: document.querySelectorAll('mjx-container[display="true"]').length};
-}
-"""
+PREPARE_JS = (Path(__file__).parent / "print_pdf.js").read_text()
 
 TITLE_CSS = """
-.hoverlib-title-page h1 { font-size: 2em; margin-top: 30%; }
-.hoverlib-title-page .hoverlib-book-prov { font-size: 0.85em; margin-bottom: 3em; }
-.hoverlib-pdf-toc { font-size: 1em; line-height: 1.6; }
+#jb-print-docs-body h1 { font-size: 2em; margin-top: 15%; }
+#jb-print-docs-body .hoverlib-book-prov { font-size: 0.85em; margin: 1em 0 3em 0; }
+#jb-print-toc a .hoverlib-toc-page { float: right; }
+#jb-print-toc li { list-style: none; border-bottom: 1px dotted #bbb; }
+"""
+
+PAGE_NUMBERS_JS = r"""
+(numbers) => {
+  for (const [page, n] of Object.entries(numbers)) {
+    const a = document.querySelector(`#jb-print-toc a[href="#document-${page}"]`);
+    if (!a) continue;
+    const span = document.createElement('span');
+    span.className = 'hoverlib-toc-page';
+    span.textContent = String(n);
+    a.appendChild(span);
+  }
+}
 """
 
 
@@ -117,13 +92,18 @@ def print_book(site: Path, out: Path) -> dict:
             browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS, headless=True)
             context = browser.new_context(viewport={"width": 1000, "height": 1400})
             blocked = []
-            context.route(
-                "**/*",
-                lambda r: r.continue_() if r.request.url.startswith(base) else (blocked.append(r.request.url), r.abort()),
-            )
+
+            def route(r) -> None:
+                if r.request.url.startswith(base):
+                    r.continue_()
+                else:
+                    blocked.append(r.request.url)
+                    r.abort()
+
+            context.route("**/*", route)
             tab = context.new_page()
             tab.emulate_media(media="print")
-            tab.goto(base + "index.html", wait_until="load", timeout=300_000)
+            tab.goto(base + pages[0] + ".html", wait_until="load", timeout=300_000)
             tab.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
             info = tab.evaluate(PREPARE_JS, pages)
             tab.add_style_tag(content=TITLE_CSS)
@@ -133,24 +113,49 @@ def print_book(site: Path, out: Path) -> dict:
             if blocked:
                 info["problems"].append(f"{len(blocked)} request(s) to other hosts blocked: {blocked[:3]}")
             if info["problems"]:
-                raise SystemExit("make pdf: the single-page build is not fit to print:\n  " + "\n  ".join(info["problems"]))
+                raise SystemExit(
+                    "make pdf: the single-page build is not fit to print:\n  " + "\n  ".join(info["problems"])
+                )  # noqa: E501
             out.parent.mkdir(parents=True, exist_ok=True)
-            tab.pdf(
-                path=str(out),
-                format="A4",
-                scale=0.8,
-                margin={"top": "18mm", "bottom": "18mm", "left": "15mm", "right": "15mm"},
-                display_header_footer=True,
-                header_template=HEADER,
-                footer_template=FOOTER.format(provenance=_html_escape(_short_provenance(prov))),
-                print_background=False,
-                outline=True,
-                tagged=True,
-            )
+            options = {
+                "format": "A4",
+                "scale": 0.8,
+                "margin": {"top": "18mm", "bottom": "18mm", "left": "15mm", "right": "15mm"},
+                "display_header_footer": True,
+                "header_template": HEADER,
+                "footer_template": FOOTER.format(provenance=_html_escape(_short_provenance(prov))),
+                "print_background": False,
+                "outline": True,
+                "tagged": True,
+            }
+            # twice: the first print tells on which page each chapter starts, the contents then say so
+            tab.pdf(path=str(out), **options)
+            info["start_pages"] = start_pages(out, info["titles"])
+            tab.evaluate(PAGE_NUMBERS_JS, info["start_pages"])
+            tab.pdf(path=str(out), **options)
             browser.close()
     finally:
         httpd.shutdown()
     return info
+
+
+def _pages_text(pdf: Path) -> list[str]:
+    """The text of each page of ``pdf`` (poppler's ``pdftotext``; pages are separated by form feeds)."""
+    text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True, text=True, check=True).stdout
+    return [" ".join(page.split()) for page in text.split("\f")]
+
+
+def start_pages(pdf: Path, titles: list[list[str]]) -> dict[str, int]:
+    """The page (1-based) on which each book page's heading first appears, in order, after the contents."""
+    pages = _pages_text(pdf)
+    found, at = {}, 1
+    for page, _, title in titles[1:]:
+        key = " ".join(title.split())[:40]
+        for i in range(at, len(pages)):
+            if key in pages[i]:
+                found[page] = at = i + 1
+                break
+    return found
 
 
 def _short_provenance(text: str) -> str:
@@ -168,8 +173,7 @@ def check_pdf(pdf: Path, titles: list[str]) -> list[str]:
     """What is missing from ``pdf``: each title, the provenance line, the page-number footers."""
     if not shutil.which("pdftotext"):
         return ["pdftotext (poppler-utils) is not installed: `make pdf` installs it"]
-    text = subprocess.run(["pdftotext", "-layout", str(pdf), "-"], capture_output=True, text=True, check=True).stdout
-    flat = " ".join(text.split())
+    flat = " ".join(_pages_text(pdf))
     problems = [f"title {t!r} not in the PDF's text" for t in titles if " ".join(t.split())[:40] not in flat]
     if "hoverlib " not in flat or "built " not in flat:
         problems.append("no provenance line in the PDF")
@@ -184,11 +188,14 @@ def main(argv: list[str]) -> int:
         print(__doc__.split("\n\n")[1], file=sys.stderr)
         return 2
     site, out = Path(argv[0]), Path(argv[1])
-    if not (site / "index.html").exists():
-        print(f"make pdf: no single-page build at {site}/index.html", file=sys.stderr)
+    if not (site / f"{toc_pages()[0]}.html").exists():
+        print(f"make pdf: no single-page build in {site}", file=sys.stderr)
         return 1
     info = print_book(site, out)
     problems = check_pdf(out, [t for _, _, t in info["titles"]])
+    missing = [p for p, _, _ in info["titles"][1:] if p not in info["start_pages"]]
+    if missing:
+        problems.append(f"no page found where {missing} start")
     if problems:
         print("make pdf: the PDF is incomplete:\n  " + "\n  ".join(problems), file=sys.stderr)
         return 1

@@ -12,9 +12,33 @@
     });
   }
 
+  // every number in a table cell is kept whole: "4.44e-05", "-47.87 ± 365.10j", "0.553 | 0.556"
+  const TOKEN = /(?<![\w.])[−\-+]?\d[\d.,]*(?:[eE][−\-+]?\d+)?(?:\s?±\s?\d[\d.]*(?:[eE][−\-+]?\d+)?)?j?(?:\s?%)?/g;
   function markNumbers() {
     document.querySelectorAll("article table td, article table th").forEach((cell) => {
-      if (!cell.children.length && NUMBER.test(cell.textContent)) cell.classList.add("num");
+      if (!cell.children.length && NUMBER.test(cell.textContent)) { cell.classList.add("num"); return; }
+      const walker = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
+      const texts = [];
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        if (!n.parentElement.closest(".math, mjx-container, .nowrap, code") && /\d/.test(n.nodeValue)) texts.push(n);
+      }
+      for (const n of texts) {
+        const s = n.nodeValue;
+        const parts = [];
+        let last = 0;
+        for (const m of s.matchAll(TOKEN)) {
+          if (m[0].length < 3 || !/[\s±.eE]/.test(m[0].slice(1))) continue;
+          parts.push(document.createTextNode(s.slice(last, m.index)));
+          const span = document.createElement("span");
+          span.className = "nowrap";
+          span.textContent = m[0];
+          parts.push(span);
+          last = m.index + m[0].length;
+        }
+        if (!parts.length) continue;
+        parts.push(document.createTextNode(s.slice(last)));
+        n.replaceWith(...parts);
+      }
     });
   }
 

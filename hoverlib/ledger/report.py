@@ -616,9 +616,9 @@ class CountsTable(pd.DataFrame):
 def counts_table(counts: pd.DataFrame, *, link: str | None = "scorecard.html", rows: str = "evidence") -> CountsTable:
     """Counts (``replication.summary()``, or a chapter-by-status crosstab) for a page, each count linked to its rows.
 
-    In the HTML, statuses are the rows (so the table is narrow) and the rows of
-    ``counts`` (evidence classes, or chapters with ``rows="chapter"``) the
-    columns. With ``link`` (the scorecard's address, ``""`` on the scorecard
+    In the HTML of the evidence-by-status summary, statuses are the rows (so the
+    table is narrow) and evidence classes the columns; a chapter-by-status
+    crosstab (``rows="chapter"``) keeps a chapter per row. With ``link`` (the scorecard's address, ``""`` on the scorecard
     itself) a count links to ``<link>?status=...&evidence=...`` (the
     scorecard's filter), a chapter's count to that chapter's heading there.
     """
@@ -632,13 +632,16 @@ def counts_table(counts: pd.DataFrame, *, link: str | None = "scorecard.html", r
 def _counts_html(counts: pd.DataFrame, link: str | None, rows: str) -> str:
     from urllib.parse import urlencode
 
-    t = counts.T
-    out = ['<div class="hoverlib-scroll"><table class="hoverlib-counts dataframe"><thead><tr><th>status</th>']
-    out += [f"<th>{html.escape(_chapter_name(c) if rows == 'chapter' and c != 'all' else str(c))}</th>" for c in t]
+    t = counts.T if rows == "evidence" else counts
+    corner = "status" if rows == "evidence" else "chapter"
+    out = [f'<div class="hoverlib-scroll"><table class="hoverlib-counts dataframe"><thead><tr><th>{corner}</th>']
+    out += [f"<th>{html.escape(str(c))}</th>" for c in t]
     out.append("</tr></thead><tbody>")
-    for status, r in t.iterrows():
-        out.append(f"<tr><th>{html.escape(str(status))}</th>")
-        for col, n in r.items():
+    for key, r in t.iterrows():
+        name = _chapter_name(key) if rows == "chapter" and key != "all" else str(key)
+        out.append(f"<tr><th>{html.escape(name)}</th>")
+        for other, n in r.items():
+            status, col = (key, other) if rows == "evidence" else (other, key)
             text = f"{int(n)}"
             if link is not None and int(n):
                 q = {} if status == "all" else {"status": status}
