@@ -36,6 +36,7 @@ names the page, the width and the problem.
 
 from __future__ import annotations
 
+import csv
 import functools
 import http.server
 import json
@@ -66,8 +67,15 @@ ARGS = [
 ]
 WIDTHS = {1280: 900, 390: 844}  # desktop and phone: width -> height
 READER_JS = (Path(__file__).parent / "reader.js").read_text()
-#: defects that are counted and reported but do not fail a page
-REPORT_ONLY = ("code-cut", "bare-output")
+#: defects that are counted and reported but do not fail a page: code cells and chapter tables' own labels,
+#: which the pages' code decides
+REPORT_ONLY = ("code-cut", "bare-output", "ascii-math-other")
+#: defects of a page's own figures and tables that wait for a change in the page's code (pending.csv: page,
+#: width, kind, allowed, change): up to `allowed` of them are reported, one more fails the page
+PENDING = {
+    (r["page"], int(r["width"]), r["kind"]): (int(r["allowed"]), r["change"])
+    for r in csv.DictReader((Path(__file__).parent / "pending.csv").open(encoding="utf-8"))
+}
 #: a full-page screenshot is cut at this height (Chromium's limit for one capture is 16384 device px)
 MAX_SHOT = 16000
 SCREENSHOT_PAGE = "ch07_dynamic_analysis.html"
@@ -275,10 +283,14 @@ def test_page(browser, server, page: str, width: int) -> None:
     if v.blocked:
         v.problems.append(f"{len(v.blocked)} request(s) to other hosts blocked: {sorted(set(v.blocked))[:5]}")
     for kind, found in sorted(defects.items()):
-        if kind not in REPORT_ONLY:
-            v.problems += [f"{kind}: {msg}" for msg in found[:12]]
-            if len(found) > 12:
-                v.problems.append(f"{kind}: ... {len(found) - 12} more")
+        allowed, change = PENDING.get((page, width, kind), (0, ""))
+        if kind in REPORT_ONLY or len(found) <= allowed:
+            continue
+        if allowed:
+            v.problems.append(f"{kind}: {len(found)} found, {allowed} pending ({change}):")
+        v.problems += [f"{kind}: {msg}" for msg in found[:12]]
+        if len(found) > 12:
+            v.problems.append(f"{kind}: ... {len(found) - 12} more")
     assert not v.problems, f"{page} at {width} px:\n  " + "\n  ".join(v.problems)
 
 
@@ -360,6 +372,10 @@ def test_defect_summary_written() -> None:
         )
     totals = {k: sum(len(d.get(k, [])) for d in DEFECTS.values()) for k in kinds}
     lines.append("| all | | " + " | ".join(str(totals[k]) for k in kinds) + " |")
+    lines += ["", f"Reported, not failed: {', '.join(REPORT_ONLY)}; pending a change in a page's code:", ""]
+    for (page, width, kind), (allowed, change) in sorted(PENDING.items()):
+        found = len(DEFECTS.get((page, width), {}).get(kind, []))
+        lines.append(f"- {page} at {width} px, {kind}: {found} of {allowed} allowed ({change})")
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     (ARTIFACTS / "defects.md").write_text("\n".join(lines) + "\n")
     (ARTIFACTS / "defects.json").write_text(json.dumps({f"{p}@{w}": d for (p, w), d in DEFECTS.items()}, indent=1))

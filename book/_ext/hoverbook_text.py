@@ -11,6 +11,7 @@ an unknown command loses its backslash and keeps its name.
 from __future__ import annotations
 
 import re
+import unicodedata
 
 __all__ = ["tex_to_text", "text_with_math"]
 
@@ -109,7 +110,7 @@ def tex_to_text(tex: str) -> str:
         else:
             out.append(c)
             i += 1
-    return re.sub(r" {2,}", " ", "".join(out))
+    return unicodedata.normalize("NFC", re.sub(r" {2,}", " ", "".join(out)))
 
 
 _INLINE = re.compile(r"\\\((.+?)\\\)|\$([^$]+)\$")

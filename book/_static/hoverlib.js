@@ -13,7 +13,8 @@
   }
 
   // every number in a table cell is kept whole: "4.44e-05", "-47.87 ± 365.10j", "0.553 | 0.556"
-  const TOKEN = /(?<![\w.])[−\-+]?\d[\d.,]*(?:[eE][−\-+]?\d+)?(?:\s?±\s?\d[\d.]*(?:[eE][−\-+]?\d+)?)?j?(?:\s?%)?/g;
+  // (a range such as "0.1-10" counts as one number)
+  const TOKEN = /(?<![\w.])[−\-+]?\d[\d.,]*(?:[eE][−\-+]?\d+)?(?:[−\-–]\d[\d.,]*)?(?:\s?±\s?\d[\d.]*(?:[eE][−\-+]?\d+)?)?j?(?:\s?%)?/g;
   function markNumbers() {
     document.querySelectorAll("article table td, article table th").forEach((cell) => {
       if (!cell.children.length && NUMBER.test(cell.textContent)) { cell.classList.add("num"); return; }
@@ -27,7 +28,7 @@
         const parts = [];
         let last = 0;
         for (const m of s.matchAll(TOKEN)) {
-          if (m[0].length < 3 || !/[\s±.eE]/.test(m[0].slice(1))) continue;
+          if (m[0].length < 3 || !/[\s±.eE\-−–]/.test(m[0].slice(1))) continue;
           parts.push(document.createTextNode(s.slice(last, m.index)));
           const span = document.createElement("span");
           span.className = "nowrap";

@@ -75,10 +75,16 @@ def _simplified_heave_loop(c: Canvas, y: float) -> None:
     c.box(3.2, y + 1.5, r"$2\zeta\omega_n s + \omega_n^2$", w=1.9)
     c.arrow((3.2, y + 2.25), (3.2, y + 1.85), r"$h_w$", where=(0.35, 0.0))
     c.arrow((3.2, y + 1.15), (3.2, y + 0.17))
-    c.box(5.3, y, r"$\dfrac{s^2}{s^2 + 2\zeta\omega_n s + \omega_n^2}$" + "\nflat plate (Eq 7.11)", w=2.6, h=1.1)
+    # a fraction and its caption as two texts, one above the other: as one two-line text they overlapped
+    c.box(5.3, y, "", w=2.6, h=1.3)
+    plate = r"$\dfrac{s^2}{s^2 + 2\zeta\omega_n s + \omega_n^2}$"
+    c.ax.text(5.3, y + 0.2, plate, ha="center", va="center", fontsize=10)
+    c.text(5.3, y - 0.43, "flat plate (Eq 7.11)", fontsize=9)
     c.arrow((3.37, y), (4.0, y))
     c.arrow((6.6, y), (8.2, y), r"$\ddot h$")
-    c.box(5.3, y - 1.6, r"$K\,\dfrac{p}{s + p}$" + "\ngain, actuation lag", w=2.2, h=1.0)
+    c.box(5.3, y - 1.6, "", w=2.2, h=1.2)
+    c.ax.text(5.3, y - 1.42, r"$K\,\dfrac{p}{s + p}$", ha="center", va="center", fontsize=10)
+    c.text(5.3, y - 1.98, "gain, actuation lag", fontsize=9)
     c.line((7.5, y), (7.5, y - 1.6), (6.4, y - 1.6))
     c.line((4.2, y - 1.6), (1.0, y - 1.6))
     c.arrow((1.0, y - 1.6), (1.0, y - 0.17))

@@ -126,6 +126,16 @@ def readable_text(fig: Figure, min_pt: float = MIN_FONT_PT) -> float:
     return min(sizes) if sizes else min_pt
 
 
+def _shrink(fig: Figure) -> float:
+    """How much the page shrinks ``fig`` (its tight width over the column), up to 4/3; 1 if it fits.
+
+    A figure up to a third wider than the column is shown shrunk to it (and still
+    above three quarters of its drawn width), so its text is drawn larger by as much.
+    """
+    width = fig.get_tightbbox().width  # inches, as bbox_inches="tight" saves it
+    return min(max(width / COLUMN_INCHES, 1.0), 4 / 3)
+
+
 def _check_figure(fig: Figure) -> None:
     if not isinstance(fig, Figure):
         raise ValueError(f"expected a matplotlib Figure, got {type(fig).__name__}")
@@ -166,7 +176,8 @@ def _show(fig: Figure, caption: str, name: str, alt: str | None, item: str | Non
     if "\n" in caption or "```" in caption:
         raise ValueError("a caption is one paragraph without code fences")
     alt = (alt or re.sub(r"[*_`$\\{}]", "", caption)).replace("\n", " ")
-    smallest = readable_text(fig)
+    smallest = readable_text(fig, MIN_FONT_PT * _shrink(fig))
+    smallest = readable_text(fig, MIN_FONT_PT * _shrink(fig))  # again: larger text can widen the drawing
     options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}", f":fontpt: {smallest:.1f}"]
     if item:
         options.insert(1, f":item: {item}")

@@ -239,9 +239,10 @@ _GREEK = ("alpha beta gamma delta epsilon zeta eta theta lambda mu nu xi pi rho 
 _GREEK_RE = "|".join(sorted(_GREEK, key=len, reverse=True))
 #: ASCII maths in ledger text: a Greek name or symbol with a subscript (P_c, tau_C1, G_alphaL), a power
 #: (s^2, |M|^2), or a Greek name alone
+_SUBSCRIPT = rf"d?(?:{_GREEK_RE}|[A-Za-z])_[A-Za-z0-9]+"
 _ASCII_MATH = re.compile(
-    rf"(?<![A-Za-z\\])(?:(?:{_GREEK_RE}|[A-Za-z])_[A-Za-z0-9]+|(?:\|[A-Za-z ]+\||[A-Za-z0-9.]*[A-Za-z)])\^-?\d+"
-    rf"|(?:{_GREEK_RE}))(?![A-Za-z0-9])"
+    rf"(?<![A-Za-z\\])(?:\((?:[^()]*?{_SUBSCRIPT}[^()]*?)\)\^-?\d+(?:/\d+)?|{_SUBSCRIPT}"
+    rf"|(?:\|[A-Za-z ]+\||[A-Za-z0-9.]*[A-Za-z)])\^-?\d+(?:/\d+)?|d?(?:{_GREEK_RE}))(?![A-Za-z0-9])"
 )
 
 
@@ -249,10 +250,17 @@ def _tex_of(token: str) -> str:
     def greek(t: str) -> str:
         return re.sub(rf"({_GREEK_RE})", r"\\\1 ", t).strip()
 
+    m = re.fullmatch(r"\((.*)\)\^(-?\d+(?:/\d+)?)", token)
+    if m:  # a bracketed product with a power: "(L_h C_h)^-1/2"
+        inner = re.sub(_SUBSCRIPT, lambda s: _tex_of(s.group(0)), m[1]).replace(" ", r"\,")
+        return rf"\left({inner}\right)^{{{m[2]}}}"
     m = re.fullmatch(r"(.+?)_([A-Za-z0-9]+)", token)
     if m:
-        return f"{greek(m[1])}_{{{greek(m[2])}}}"
-    m = re.fullmatch(r"(.+)\^(-?\d+)", token)
+        sub = m[2] if m[2] in _GREEK else greek(m[2])
+        if sub.isalpha() and len(sub) > 2 and "\\" not in sub:
+            sub = rf"\mathrm{{{sub}}}"  # a word: "dP_down"
+        return f"{greek(m[1])}_{{{sub if m[2] not in _GREEK else greek(m[2])}}}"
+    m = re.fullmatch(r"(.+)\^(-?\d+(?:/\d+)?)", token)
     if m:
         return f"{greek(m[1])}^{{{m[2]}}}"
     return greek(token)
@@ -539,6 +547,11 @@ def _chapter_name(chapter: str) -> str:
     return f"Chapter {c}" if c.isdigit() else f"Appendix {c}"
 
 
+def _chapter_short(chapter: str) -> str:
+    c = str(chapter)
+    return f"Ch. {c}" if c.isdigit() else f"App. {c}"
+
+
 def _group_id(*parts: str) -> str:
     return "sc-" + row_anchor("/".join(parts)).removeprefix("row-")
 
@@ -618,9 +631,10 @@ def counts_table(counts: pd.DataFrame, *, link: str | None = "scorecard.html", r
 
     In the HTML of the evidence-by-status summary, statuses are the rows (so the
     table is narrow) and evidence classes the columns; a chapter-by-status
-    crosstab (``rows="chapter"``) keeps a chapter per row. With ``link`` (the scorecard's address, ``""`` on the scorecard
-    itself) a count links to ``<link>?status=...&evidence=...`` (the
-    scorecard's filter), a chapter's count to that chapter's heading there.
+    crosstab (``rows="chapter"``) keeps a chapter per row. With ``link`` (the
+    scorecard's address, ``""`` on the scorecard itself) a count links to
+    ``<link>?status=...&evidence=...`` (the scorecard's filter), a chapter's
+    count to that chapter's heading there.
     """
     if rows not in ("evidence", "chapter"):
         raise ValueError(f"counts_table: rows must be 'evidence' or 'chapter', got {rows!r}")
@@ -638,7 +652,7 @@ def _counts_html(counts: pd.DataFrame, link: str | None, rows: str) -> str:
     out += [f"<th>{html.escape(str(c))}</th>" for c in t]
     out.append("</tr></thead><tbody>")
     for key, r in t.iterrows():
-        name = _chapter_name(key) if rows == "chapter" and key != "all" else str(key)
+        name = _chapter_short(key) if rows == "chapter" and key != "all" else str(key)
         out.append(f"<tr><th>{html.escape(name)}</th>")
         for other, n in r.items():
             status, col = (key, other) if rows == "evidence" else (other, key)

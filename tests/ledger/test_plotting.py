@@ -63,3 +63,26 @@ def test_surrogate_and_diagram_captions() -> None:
 
 def test_greyscale_lines_with_distinct_markers_pass() -> None:
     assert plotting.greyscale_problems(_fig()) == []
+
+
+def test_png_is_drawn_at_twice_the_css_density_with_readable_text(shown) -> None:
+    import base64
+    import struct
+
+    fig = _fig()
+    fig.set_size_inches(6, 3)
+    fig.axes[0].legend(fontsize=6)
+    plotting.thesis_figure(fig, "7.12", "Root locus plot of heave control system", evidence="thesis data")
+    png, caption = shown
+    width = struct.unpack(">I", base64.b64decode(png["image/png"])[16:20])[0]
+    # the drawing is 6 in at 192 dpi, less the margins bbox_inches="tight" trims (at 100 dpi it would be 600 px)
+    assert 0.7 * 6 * plotting.DPI < width <= 6 * plotting.DPI + 10
+    assert f":density: {plotting.DENSITY}\n" in caption["text/markdown"]
+    assert ":fontpt: 9.0\n" in caption["text/markdown"], "the 6 pt legend was raised to 9 pt"
+
+
+def test_readable_text_leaves_larger_text_alone() -> None:
+    fig = _fig()
+    fig.axes[0].set_xlabel("x", fontsize=12)
+    smallest = plotting.readable_text(fig, min_pt=9)
+    assert smallest >= 9 and fig.axes[0].xaxis.label.get_fontsize() == 12
