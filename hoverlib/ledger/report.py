@@ -446,7 +446,7 @@ class WideTable(pd.DataFrame):
     A plain :class:`pandas.DataFrame` for code and for its text form; its HTML
     shows the columns in groups of at most ``max_columns`` (or the groups
     given), each a table of its own that repeats the index as its first column,
-    with a caption naming the columns it holds.
+    with a caption naming the columns it holds; no cell is cut short ("...").
     """
 
     _metadata = ["hoverlib_groups"]
@@ -463,7 +463,8 @@ class WideTable(pd.DataFrame):
             if len(groups) > 1:
                 names = ", ".join(str(c) for c in cols)
                 out.append(f'<p class="hoverlib-wide-caption">({k + 1}/{len(groups)}) {label_html(names)}</p>')
-            body = part.to_html(classes=["hoverlib-wide", "dataframe"], border=0, na_rep="—", escape=True)
+            with pd.option_context("display.max_colwidth", None):  # labels in full, never "..."
+                body = part.to_html(classes=["hoverlib-wide", "dataframe"], border=0, na_rep="—", escape=True)
             out.append(f'<div class="hoverlib-scroll">{body}</div>')
         return "".join(out)
 
