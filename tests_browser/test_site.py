@@ -345,8 +345,9 @@ def test_pdf_is_built_and_linked() -> None:
         if os.environ.get("CI"):
             pytest.fail(f"{SITE / PDF} is missing: CI runs `make pdf` before the browser test", pytrace=False)
         pytest.skip(f"{PDF} not built here (make pdf)")
-    linked = [p for p in PAGES if f'href="{PDF}"' in (SITE / p).read_text(encoding="utf-8")]
-    assert len(linked) == len(PAGES), f"pages without a link to {PDF}: {sorted(set(PAGES) - set(linked))[:5]}"
+    book = [p for p in PAGES if any((REPO / "book" / p.replace(".html", ext)).exists() for ext in (".md", ".ipynb"))]
+    unlinked = [p for p in book if f'href="{PDF}"' not in (SITE / p).read_text(encoding="utf-8")]
+    assert book and not unlinked, f"pages whose download menu does not link {PDF}: {unlinked[:5]}"
 
 
 def test_screenshot_saved() -> None:

@@ -45,6 +45,7 @@ from __future__ import annotations
 import base64
 import io
 import re
+import struct
 
 from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
@@ -126,14 +127,29 @@ def readable_text(fig: Figure, min_pt: float = MIN_FONT_PT) -> float:
     return min(sizes) if sizes else min_pt
 
 
-def _shrink(fig: Figure) -> float:
-    """How much the page shrinks ``fig`` (its tight width over the column), up to 4/3; 1 if it fits.
+def _png(fig: Figure) -> bytes:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")  # tight, as the inline backend saves
+    return buf.getvalue()
 
-    A figure up to a third wider than the column is shown shrunk to it (and still
-    above three quarters of its drawn width), so its text is drawn larger by as much.
+
+def _drawn(fig: Figure) -> tuple[bytes, float]:
+    """The PNG of ``fig`` with no text below what reads at 9 pt as shown, and its smallest text (pt).
+
+    A figure up to a third wider than the column is shown shrunk to it (still above
+    three quarters of its drawn width), so its text is drawn larger by as much;
+    larger text can widen the drawing, so the width is measured again.
     """
-    width = fig.get_tightbbox().width  # inches, as bbox_inches="tight" saves it
-    return min(max(width / COLUMN_INCHES, 1.0), 4 / 3)
+    smallest = readable_text(fig)
+    png = _png(fig)
+    for _ in range(3):
+        width_in = struct.unpack(">I", png[16:20])[0] / DPI
+        need = MIN_FONT_PT * min(max(width_in / COLUMN_INCHES, 1.0), 4 / 3)
+        if smallest >= need - 0.05:
+            break
+        smallest = readable_text(fig, need)
+        png = _png(fig)
+    return png, smallest
 
 
 def _check_figure(fig: Figure) -> None:
@@ -176,16 +192,13 @@ def _show(fig: Figure, caption: str, name: str, alt: str | None, item: str | Non
     if "\n" in caption or "```" in caption:
         raise ValueError("a caption is one paragraph without code fences")
     alt = (alt or re.sub(r"[*_`$\\{}]", "", caption)).replace("\n", " ")
-    smallest = readable_text(fig, MIN_FONT_PT * _shrink(fig))
-    smallest = readable_text(fig, MIN_FONT_PT * _shrink(fig))  # again: larger text can widen the drawing
+    png_bytes, smallest = _drawn(fig)
     options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}", f":fontpt: {smallest:.1f}"]
     if item:
         options.insert(1, f":item: {item}")
         options.insert(2, f":evidence: {evidence}")
     directive = "```{hoverlib-figure}\n" + "\n".join(options) + "\n" + caption + "\n```"
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")  # tight, as the inline backend saves
-    png = base64.b64encode(buf.getvalue()).decode("ascii")
+    png = base64.b64encode(png_bytes).decode("ascii")
     display({"image/png": png, "text/plain": repr(fig)}, raw=True)
     plt.close(fig)  # shown once, here; the inline backend would show it again at the end of the cell
     display({"text/markdown": directive, "text/plain": caption}, raw=True)
