@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import base64
 import io
+import math
 import re
 import struct
 
@@ -144,8 +145,9 @@ def _drawn(fig: Figure) -> tuple[bytes, float]:
     png = _png(fig)
     for _ in range(3):
         width_in = struct.unpack(">I", png[16:20])[0] / DPI
-        need = MIN_FONT_PT * min(max(width_in / COLUMN_INCHES, 1.0), 4 / 3)
-        if smallest >= need - 0.05:
+        # rounded up to a tenth of a point, so that the text shown is never a rounding below MIN_FONT_PT
+        need = math.ceil(10 * MIN_FONT_PT * min(max(width_in / COLUMN_INCHES, 1.0), 4 / 3)) / 10
+        if smallest >= need:
             break
         smallest = readable_text(fig, need)
         png = _png(fig)
@@ -193,7 +195,8 @@ def _show(fig: Figure, caption: str, name: str, alt: str | None, item: str | Non
         raise ValueError("a caption is one paragraph without code fences")
     alt = (alt or re.sub(r"[*_`$\\{}]", "", caption)).replace("\n", " ")
     png_bytes, smallest = _drawn(fig)
-    options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}", f":fontpt: {smallest:.1f}"]
+    fontpt = math.floor(10 * smallest + 1e-6) / 10  # never claims more than the drawing has
+    options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}", f":fontpt: {fontpt:.1f}"]
     if item:
         options.insert(1, f":item: {item}")
         options.insert(2, f":evidence: {evidence}")
