@@ -49,6 +49,8 @@ Figures at 2x density
 Provenance (:mod:`hoverbook_provenance`)
     ``{provenance}`` (directive) and every page's footer: hoverlib's version,
     ``git describe``, the commit, the build date and the repository address.
+The whole-book PDF
+    Every page's download menu links ``book.pdf`` (``make pdf``) beside "print this page".
 """
 
 from __future__ import annotations
