@@ -47,7 +47,7 @@ from hoverlib.craft import (
     static,
     transmission_line,
 )
-from hoverlib.ledger import block_diagrams, diagrams, plotting, report
+from hoverlib.ledger import block_diagrams, diagrams, markup, plotting, report
 from hoverlib.thesis import constants, data, dimensions, models, parameters, rounding
 
 NAN = math.nan
@@ -1539,6 +1539,16 @@ CASES: list[Case] = [
     Case("report.fmt_unc.nan_value", lambda p: report.fmt_unc(NAN, 0.1), r"value .* not finite"),
     Case("report.unit_tex.markup", lambda p: report.unit_tex("m<script>"), r"unit 'm<script>'"),
     Case("report.compare.unknown", lambda p: report.compare(["ch99.nope"]), r"not in the ledger", KeyError),
+    Case("report.wide_table.no_columns", lambda p: report.wide_table(pd.DataFrame({"a": [1]}), max_columns=0),
+         r"max_columns must be at least 1"),  # fmt: skip
+    Case("report.wide_table.unknown_group", lambda p: report.wide_table(pd.DataFrame({"a": [1]}), groups=[["b"]]),
+         r"columns \['b'\] that the table does not have"),  # fmt: skip
+    Case("report.scorecard_view.no_chapter", lambda p: report.scorecard_view(pd.DataFrame({"id": ["x"]})),
+         r"no 'chapter' column"),  # fmt: skip
+    Case("report.counts_table.rows", lambda p: report.counts_table(pd.DataFrame(), rows="page"),
+         r"rows must be 'evidence' or 'chapter'"),  # fmt: skip
+    Case("markup.row_anchor.empty", lambda p: markup.row_anchor(""), r"non-empty string"),
+    Case("markup.row_anchor.not_a_string", lambda p: markup.row_anchor(5), r"non-empty string, got 5"),
     # ------------------------------------------------------------------ plotting, scope, landing (the book's apparatus)
     Case(
         "plotting.thesis_figure.bad_number", lambda p: plotting.caption_text("7", "x", "surrogate"), r"not like '7.12'"
@@ -2155,6 +2165,7 @@ LEAF_TO_ID = {
     "ident.uncertainty": "uncertainty",
     "ledger.block_diagrams": "control_system",
     "ledger.diagrams": "diagrams",
+    "ledger.markup": "markup",
     "ledger.plotting": "plotting",
     "ledger.registry": "replication",
     "ledger.report": "report",

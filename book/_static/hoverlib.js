@@ -109,15 +109,34 @@
     Search.hoverlibPlain = true;
   }
 
+  // A display equation wider than its box: set a little smaller (down to MIN_MATH of its size) so that
+  // it fits with its tag; what still does not fit (a phone) scrolls from its left edge, with a shadow.
+  const MIN_MATH = 0.72;
+  function fitEquations() {
+    document.querySelectorAll("div.math").forEach((box) => {
+      const mc = box.querySelector('mjx-container[display="true"]');
+      if (!mc) return;
+      if (mc.dataset.hoverlibSize === undefined) mc.dataset.hoverlibSize = mc.style.fontSize || "100%";
+      mc.style.fontSize = mc.dataset.hoverlibSize;
+      const ratio = box.clientWidth / box.scrollWidth;
+      if (ratio < 1) mc.style.fontSize = `${parseFloat(mc.dataset.hoverlibSize) * Math.max(ratio * 0.99, MIN_MATH)}%`;
+      box.classList.toggle("math-scrolls", box.scrollWidth > box.clientWidth + 1);
+    });
+  }
+
   function ready() {
     patchSearch();
     markNumbers();
     markBoxes();
     scorecardFilter();
-    if (window.MathJax && window.MathJax.startup && window.MathJax.startup.promise) {
-      window.MathJax.startup.promise.then(markBoxes);
-    }
-    window.addEventListener("resize", markBoxes);
+    // MathJax loads deferred: once the page has loaded, wait for its typesetting, then fit the equations
+    const afterMath = () => {
+      const mj = window.MathJax;
+      if (mj && mj.startup && mj.startup.promise) mj.startup.promise.then(() => { fitEquations(); markBoxes(); });
+    };
+    if (document.readyState === "complete") afterMath();
+    else window.addEventListener("load", afterMath);
+    window.addEventListener("resize", () => { fitEquations(); markBoxes(); });
   }
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", ready);
   else ready();
