@@ -20,8 +20,10 @@ _GREEK_RE = "|".join(sorted(_GREEK, key=len, reverse=True))
 #: ASCII maths in ledger text: a Greek name or symbol with a subscript (P_c, tau_C1, G_alphaL), a power
 #: (s^2, |M|^2), or a Greek name alone
 _SUBSCRIPT = rf"d?(?:{_GREEK_RE}|[A-Za-z])_[A-Za-z0-9]+"
+#: a polynomial in s as the ledger writes it: "s^2+95.74s+135590", "(s+13.2)"
+_POLY = r"s\^\d(?:[+\-]\d[\d.]*s(?:\^\d)?)*(?:[+\-]\d[\d.]*)?(?![\w.])|\(s[+\-]\d[\d.]*\)"
 _ASCII_MATH = re.compile(
-    rf"(?<![A-Za-z\\])(?:\((?:[^()]*?{_SUBSCRIPT}[^()]*?)\)\^-?\d+(?:/\d+)?|{_SUBSCRIPT}"
+    rf"(?<![A-Za-z\\])(?:{_POLY}|\((?:[^()]*?{_SUBSCRIPT}[^()]*?)\)\^-?\d+(?:/\d+)?|{_SUBSCRIPT}"
     rf"|(?:\|[A-Za-z ]+\||[A-Za-z0-9.]*[A-Za-z)])\^-?\d+(?:/\d+)?|d?(?:{_GREEK_RE}))(?![A-Za-z0-9])"
 )
 
@@ -30,6 +32,8 @@ def _tex_of(token: str) -> str:
     def greek(t: str) -> str:
         return re.sub(rf"({_GREEK_RE})", r"\\\1 ", t).strip()
 
+    if re.fullmatch(_POLY, token):
+        return re.sub(r"\^(\d)", r"^{\1}", token)
     m = re.fullmatch(r"\((.*)\)\^(-?\d+(?:/\d+)?)", token)
     if m:  # a bracketed product with a power: "(L_h C_h)^-1/2"
         inner = re.sub(_SUBSCRIPT, lambda s: _tex_of(s.group(0)), m[1]).replace(" ", r"\,")

@@ -52,7 +52,7 @@ def test_full_label_is_shown_with_its_maths_typeset() -> None:
     card = _card([{"id": "a.one", "quantity": "tau_C1 = v_1 tau_C of the pair s^2+9.6s+576, a long description"}])
     html = report.format_card(card)._repr_html_()
     assert "a long description" in html and "…" not in html, "the label is shown in full"
-    assert "\\(\\tau_{C1}\\)" in html and "\\(v_{1}\\)" in html and "\\(s^{2}\\)" in html
+    assert "\\(\\tau_{C1}\\)" in html and "\\(v_{1}\\)" in html and "\\(s^{2}+9.6s+576\\)" in html
     assert "tau_C1" not in html.split('title="')[0], "no ASCII maths outside the tooltip"
 
 
