@@ -42,7 +42,9 @@ Plain-text titles (:mod:`hoverbook_text`)
 Figures at 2x density
     Every PNG of a notebook output gets the HTML ``width`` of its drawn size
     (pixel width over the density that :mod:`hoverlib.ledger.plotting` saved it
-    at), which also makes Sphinx link it to the full-size file.
+    at), which also makes Sphinx link it to the full-size file; the smallest text
+    the drawing recorded in the PNG becomes a ``fontpt-9-0`` class of the figure,
+    which the browser test reads to judge the text as shown.
 ``{row}`` (role) and the scorecard anchors
     ``{row}`` with a ledger id (``ch5.t5_1.Q.h+5.a20``) links to the ledger row on the scorecard, at
     :func:`hoverlib.ledger.report.row_anchor` of its id; an unknown id fails the build.
@@ -93,7 +95,6 @@ class HoverlibFigure(SphinxDirective):
         "item": directives.unchanged,
         "evidence": directives.unchanged,
         "density": directives.positive_int,
-        "fontpt": directives.unchanged,
     }
 
     def run(self) -> list[nodes.Node]:
@@ -102,7 +103,6 @@ class HoverlibFigure(SphinxDirective):
         node["item"] = self.options.get("item", "")
         node["evidence"] = self.options.get("evidence", "")
         node["density"] = self.options.get("density", 1)
-        node["fontpt"] = self.options.get("fontpt", "")
         self.set_source_info(node)
         self.state.nested_parse(self.content, self.content_offset, node)
         if "name" not in self.options:
@@ -147,9 +147,7 @@ class JoinFigureCaptions(SphinxPostTransform):
             if cap["evidence"]:
                 fig["classes"].append("evidence-" + cap["evidence"].replace(" ", "-"))
             fig["hoverlib_density"] = cap.get("density", 1)
-            if cap.get("fontpt"):
-                # the smallest text of the drawing, in points at its drawn size (the browser test reads it)
-                fig["classes"].append("fontpt-" + str(cap["fontpt"]).replace(".", "-"))
+
             image["alt"] = cap["alt"] or caption.astext()
             wrapper = image.parent
             index = wrapper.index(image)
@@ -414,14 +412,28 @@ class MathInReferences(SphinxPostTransform):
                 inline += nodes.math(text, text) if is_math else nodes.Text(text)
 
 
-def _png_width(path: Path) -> int | None:
+FONT_KEY = b"hoverlib:min-font-pt"  # as hoverlib.ledger.plotting.FONT_KEY
+
+
+def _png_info(path: Path) -> tuple[int, str] | None:
+    """A PNG's pixel width and the smallest text its drawing recorded (a tEXt chunk), or None."""
     try:
-        head = path.read_bytes()[:24]
+        data = path.read_bytes()
     except OSError:
         return None
-    if head[:8] != b"\x89PNG\r\n\x1a\n":
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
         return None
-    return struct.unpack(">I", head[16:20])[0]
+    width, fontpt, i = struct.unpack(">I", data[16:20])[0], "", 8
+    while i + 8 <= len(data):
+        length, kind = struct.unpack(">I4s", data[i : i + 8])
+        if kind == b"tEXt":
+            key, _, value = data[i + 8 : i + 8 + length].partition(b"\0")
+            if key == FONT_KEY:
+                fontpt = value.decode("latin-1")
+        if kind in (b"IDAT", b"IEND"):
+            break
+        i += 12 + length
+    return width, fontpt
 
 
 class ImageSizes(SphinxPostTransform):
@@ -437,11 +449,15 @@ class ImageSizes(SphinxPostTransform):
             uri = image.get("uri", "")
             if uri.startswith(("http:", "https:", "data:")):
                 continue
-            px = _png_width(srcdir / uri)
-            if not px:
+            info = _png_info(srcdir / uri)
+            if not info:
                 continue
+            px, fontpt = info
             fig = image.parent if isinstance(image.parent, nodes.figure) else None
             density = float(fig.get("hoverlib_density", 1)) if fig is not None else 1.0
+            if fig is not None and fontpt:
+                # the smallest text of the drawing, in points at its drawn size (the browser test reads it)
+                fig["classes"].append("fontpt-" + fontpt.replace(".", "-"))
             image["width"] = f"{round(px / density)}px"
             image["classes"].append("hoverlib-image")
 

@@ -128,9 +128,15 @@ def readable_text(fig: Figure, min_pt: float = MIN_FONT_PT) -> float:
     return min(sizes) if sizes else min_pt
 
 
-def _png(fig: Figure) -> bytes:
+#: the PNG text chunk that records the smallest text of a drawing, in points (the book's extension reads it)
+FONT_KEY = "hoverlib:min-font-pt"
+
+
+def _png(fig: Figure, smallest: float | None = None) -> bytes:
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")  # tight, as the inline backend saves
+    # the smallest text goes into the PNG (never compared by nbval), not into the compared caption text
+    meta = {FONT_KEY: f"{math.floor(10 * smallest + 1e-6) / 10:.1f}"} if smallest else None
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata=meta)  # tight, as the inline backend
     return buf.getvalue()
 
 
@@ -151,7 +157,7 @@ def _drawn(fig: Figure) -> tuple[bytes, float]:
             break
         smallest = readable_text(fig, need)
         png = _png(fig)
-    return png, smallest
+    return _png(fig, smallest), smallest
 
 
 def _check_figure(fig: Figure) -> None:
@@ -194,9 +200,8 @@ def _show(fig: Figure, caption: str, name: str, alt: str | None, item: str | Non
     if "\n" in caption or "```" in caption:
         raise ValueError("a caption is one paragraph without code fences")
     alt = (alt or re.sub(r"[*_`$\\{}]", "", caption)).replace("\n", " ")
-    png_bytes, smallest = _drawn(fig)
-    fontpt = math.floor(10 * smallest + 1e-6) / 10  # never claims more than the drawing has
-    options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}", f":fontpt: {fontpt:.1f}"]
+    png_bytes, _ = _drawn(fig)
+    options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}"]
     if item:
         options.insert(1, f":item: {item}")
         options.insert(2, f":evidence: {evidence}")

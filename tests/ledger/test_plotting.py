@@ -78,7 +78,8 @@ def test_png_is_drawn_at_twice_the_css_density_with_readable_text(shown) -> None
     # the drawing is 6 in at 192 dpi, less the margins bbox_inches="tight" trims (at 100 dpi it would be 600 px)
     assert 0.7 * 6 * plotting.DPI < width <= 6 * plotting.DPI + 10
     assert f":density: {plotting.DENSITY}\n" in caption["text/markdown"]
-    assert ":fontpt: 9.0\n" in caption["text/markdown"], "the 6 pt legend was raised to 9 pt"
+    # the smallest text is recorded in the PNG (nbval never compares pixels), not in the compared caption
+    assert b"hoverlib:min-font-pt\x009.0" in base64.b64decode(png["image/png"]), "the 6 pt legend was raised to 9 pt"
 
 
 def test_readable_text_leaves_larger_text_alone() -> None:
