@@ -20,9 +20,12 @@ __all__ = ["summary_sentence", "plot_summary", "scope_by_chapter"]
 HATCHES = {
     "reproduced": "",
     "recovered (surrogate)": "///",
+    "explained (working precision)": "oo",
+    "too coarse to check": "..",
+    "restated input": "||",
     "not identifiable": "xx",
     "misprint": "\\\\\\",
-    "ambiguous": "..",
+    "ambiguous": "**",
     "not reproduced": "++",
     "rebuilt only": "--",
 }
@@ -33,12 +36,15 @@ def _check_counts(counts: pd.DataFrame) -> None:
         raise ValueError("expected the table of replication.summary() (with 'all' row and column)")
 
 
-def summary_sentence(counts: pd.DataFrame) -> str:
+def summary_sentence(counts: pd.DataFrame, slips: tuple[int, int] | None = None) -> str:
     """``counts`` (from :func:`hoverlib.book.replication.summary`) in one sentence, status by status.
 
-    The rows judged against a number the thesis prints come first; the *rebuilt only*
-    rows (quantities the thesis does not print) are counted apart, so they are not
-    called thesis numbers.
+    The rows that check a number the thesis prints (:data:`hoverlib.ledger.CHECKS`,
+    plus the *ambiguous* and *not identifiable* rows shown beside one) come first;
+    the prints too coarse to check and the restated inputs are counted apart, and so
+    are the *rebuilt only* rows (quantities the thesis does not print), so none of
+    them is called a check. ``slips`` is ``(independent slips, misprint rows)``
+    (:func:`hoverlib.ledger.independent`), said after the counts.
     """
     _check_counts(counts)
     total = int(counts.loc["all", "all"])
@@ -49,11 +55,17 @@ def summary_sentence(counts: pd.DataFrame) -> str:
         split = f"({', '.join(by)})" if len(by) > 1 else f"(all {by[0].split(' ', 1)[1]})"
         return f"{n} {status} {split}"
 
-    judged = [s for s in ledger.STATUSES if s != "rebuilt only" and int(counts.loc["all", s])]
+    apart = ("too coarse to check", "restated input", "rebuilt only")
+    judged = [s for s in ledger.STATUSES if s not in apart and int(counts.loc["all", s])]
     n_judged = sum(int(counts.loc["all", s]) for s in judged)
     text = f"{total} ledger rows. {n_judged} check a number the thesis prints: " + "; ".join(part(s) for s in judged)
+    shown = [s for s in apart[:2] if int(counts.loc["all", s])]
+    if shown:
+        text += ". Shown beside the print but checking nothing: " + "; ".join(part(s) for s in shown)
     if int(counts.loc["all", "rebuilt only"]):
         text += f". {part('rebuilt only')}: quantities the thesis does not print, rebuilt for the record"
+    if slips is not None:
+        text += f". The misprints are {slips[0]} independent slips in {slips[1]} rows"
     return text + "."
 
 
@@ -78,10 +90,10 @@ def plot_summary(counts: pd.DataFrame) -> Figure:
 
 
 def scope_by_chapter() -> pd.DataFrame:
-    """Per thesis chapter: its figures and tables by scope status, and its led rows.
+    """Per thesis chapter: its figures and tables by scope status, and its ledger rows.
 
     Columns: the statuses of :data:`hoverlib.book.scope.STATUSES` (counts of items),
-    ``items``, ``led rows``. Rows: chapters 1-10 and the appendices, in the
+    ``items``, ``ledger rows``. Rows: chapters 1-10 and the appendices, in the
     thesis's order; a chapter with neither items nor rows is left out.
     """
     df = scope.load_scope()

@@ -25,7 +25,7 @@ from collections.abc import Iterable
 
 import pandas as pd
 
-from hoverlib.ledger import EVIDENCE, STATUSES, Chapter, Check, chapter, load_ledger, record, registry
+from hoverlib.ledger import EVIDENCE, STATUSES, Chapter, Check, chapter, independent, load_ledger, record, registry
 from hoverlib.ledger.report import format_card
 
 __all__ = [
@@ -37,6 +37,7 @@ __all__ = [
     "scorecard",
     "compare",
     "summary",
+    "slips",
     "main",
 ]
 
@@ -165,6 +166,13 @@ def summary(card: pd.DataFrame | None = None) -> pd.DataFrame:
     return counts.astype(int)
 
 
+def slips(table: pd.DataFrame | None = None) -> tuple[int, int]:
+    """``(independent slips, misprint rows)`` of the ledger: each misprint counted once through ``follows_from``."""
+    table = load_ledger() if table is None else table
+    rows = table[table["status"] == "misprint"]
+    return independent(rows, table), len(rows)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Print the scorecard; return 1 when any row fails (see the module docstring)."""
     card, failures = check_all()
@@ -173,6 +181,8 @@ def main(argv: list[str] | None = None) -> int:
         print(card[cols].to_string(index=False, float_format=lambda x: f"{x:.4g}"))
         print("\nrows per evidence class and status:")
         print(summary(card).to_string())
+        n, m = slips()
+        print(f"\nthe misprints: {n} independent slips in {m} rows")
     if failures:
         print(f"\n{len(failures)} failure(s):", file=sys.stderr)
         for f in failures:

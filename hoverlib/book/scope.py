@@ -90,8 +90,9 @@ REBUILT = STATUSES[:3]
 
 COLUMNS = ["item", "chapter", "caption", "status", "page", "anchor", "note"]
 
-ITEM_RE = re.compile(r"^(Fig|Table) (\d+\.\d+[a-e]?|[AB])$")
-"""A normalised item: ``Fig 5.3a``, ``Table 8.1``, ``Table A``."""
+ITEM_RE = re.compile(r"^(Fig|Table) (\d+\.\d+[a-e]?|[AB])$|^§\d+(\.\d+)+$")
+"""A normalised item: ``Fig 5.3a``, ``Table 8.1``, ``Table A``; or a section ``§6.1.2`` for a statement of the
+text that rests on data the thesis does not print (its caption quotes the statement)."""
 
 _MENTION = re.compile(r"\b(Figs?|Fig\.|Figure|Tables?|TABLE)\.? ?(\d+\.\d+[a-e]?|[AB]\b)", re.I)
 _REBUILT_MENTION = re.compile(r"\bFig(?:ure)?\.? ?(\d+\.\d+[a-e]?) (?:rebuilt|redrawn)\b")
@@ -144,7 +145,9 @@ def load_scope(path: str | Path | None = None) -> pd.DataFrame:
         where = f"{path.name} line {i + 2}"
         item = (row["item"] or "").strip()
         if not ITEM_RE.match(item):
-            raise ValueError(f"{where}, column item: {item!r} is not like 'Fig 5.3a', 'Table 8.1' or 'Table A'")
+            raise ValueError(
+                f"{where}, column item: {item!r} is not like 'Fig 5.3a', 'Table 8.1', 'Table A' or '§6.1.2'"
+            )
         if item in seen:
             raise ValueError(f"{where}, column item: {item} is listed twice (first on line {seen[item]})")
         seen[item] = i + 2

@@ -169,7 +169,10 @@ def format_card(card: pd.DataFrame, *, extra_digits: int = 1) -> pd.DataFrame:
     """A scorecard (rows of :func:`hoverlib.ledger.record`) formatted for a page: the thesis-vs-rebuilt table.
 
     Columns: source, quantity, unit, thesis (as printed), rebuilt (to the
-    thesis's significant figures plus ``extra_digits``), error (relative in %
+    thesis's significant figures plus ``extra_digits``), working (where a row is
+    *explained (working precision)*: the value at the thesis's working precision,
+    which it is judged on; the column only when a row has one), error (of the
+    judged value, relative in %
     or absolute, as the row's tolerance), tolerance, evidence, status; rows in
     the card's order, indexed by id.
     """
@@ -181,6 +184,8 @@ def format_card(card: pd.DataFrame, *, extra_digits: int = 1) -> pd.DataFrame:
             err = tol = "—"
         else:
             rebuilt, err, tol = _judged_cells(cr, printed, extra_digits)
+        working = cr.get("working", math.nan)
+        working = fmt_like(working, printed, extra_digits) if _finite(working) else ""
         rows.append(
             {
                 "source": cr["source"],
@@ -188,6 +193,7 @@ def format_card(card: pd.DataFrame, *, extra_digits: int = 1) -> pd.DataFrame:
                 "unit": cr["unit"],
                 "thesis": printed or "—",
                 "rebuilt": rebuilt,
+                "working": working,
                 "error": err,
                 "tolerance": tol,
                 "evidence": cr.get("evidence", ""),
@@ -195,7 +201,13 @@ def format_card(card: pd.DataFrame, *, extra_digits: int = 1) -> pd.DataFrame:
             }
         )
     table = CardTable(rows, index=pd.Index(card["id"], name="id"))
+    if not table["working"].any():  # the column only where a row is judged at working precision
+        table = CardTable(table.drop(columns="working"))
     return table
+
+
+def _finite(x: object) -> bool:
+    return isinstance(x, float | int) and math.isfinite(x)
 
 
 _UNIT_TOKEN = re.compile(r"([A-Za-z]+)(?:\^(-?\d+))?")
@@ -298,7 +310,10 @@ def card_html(table: pd.DataFrame, *, anchors: bool = True) -> str:
                 math = '<span class="math notranslate nohighlight">\\(' + tex + "\\)</span>" if tex else ""
                 out.append(f'<td class="c-unit">{math}</td>')
             elif c in _NUMERIC:
-                out.append(f'<td class="c-{c}">{number_html(shown[c][i])}</td>')
+                cell = number_html(shown[c][i])
+                if c == "rebuilt" and r.get("working"):
+                    cell += f'<br><span class="wp">working precision: {number_html(str(r["working"]))}</span>'
+                out.append(f'<td class="c-{c}">{cell}</td>')
             else:
                 out.append(f'<td class="c-{c}">{html.escape(str(r[c]))}</td>')
         out.append("</tr>")

@@ -266,9 +266,13 @@ def _check_follows_from(df: pd.DataFrame, fname: str) -> None:
             root = parent[root]
 
 
-def independent(rows: pd.DataFrame) -> int:
-    """How many distinct slips lie behind ``rows`` (each row's root, through ``follows_from``, counted once)."""
-    parent = dict(zip(rows["id"], rows.get("follows_from", pd.Series([""] * len(rows))), strict=True))
+def independent(rows: pd.DataFrame, table: pd.DataFrame | None = None) -> int:
+    """How many distinct slips lie behind ``rows``: each row's root through ``follows_from``, counted once.
+
+    The chain is followed through ``table`` (default ``rows``), so that a root outside ``rows`` counts.
+    """
+    table = rows if table is None else table
+    parent = dict(zip(table["id"], table["follows_from"], strict=True))
     roots = set()
     for rid in rows["id"]:
         root = rid

@@ -26,8 +26,8 @@ def test_row_passes_its_status(row_id: str) -> None:
     row = LEDGER.set_index("id").loc[row_id].copy()
     row["id"] = row_id
     assert row_id in replication.registered_ids(), f"ledger row {row_id}: no rebuild function"
-    chk = ledger.check_row(row, replication.rebuild(row_id))
-    assert chk.ok, chk.message
+    card, failures = replication.page_of(row_id).card([row_id])
+    assert bool(card.loc[0, "ok"]), failures
 
 
 def test_every_rebuild_function_has_a_row() -> None:
@@ -56,7 +56,7 @@ def test_table_5_1_rows_match_the_csv() -> None:
     led = LEDGER.set_index("id")
     for h, a, q in zip(t["h_n_cm"], t["alpha_deg"], t["Q_m3_s"], strict=True):
         rid = ch5.cell_id(h, a)
-        assert rid in led.index, f"Table 5.1 cell h_n={h:+d} alpha={a}: no led row {rid}"
+        assert rid in led.index, f"Table 5.1 cell h_n={h:+d} alpha={a}: no ledger row {rid}"
         assert float(led.loc[rid, "thesis_value"]) == q, (
             f"ledger row {rid}: thesis_value {led.loc[rid, 'thesis_value']} differs from data/table_5_1.csv Q = {q}"
         )

@@ -13,9 +13,9 @@ from hoverlib.book import replication
 
 HEADER = (
     "id,chapter,source,quantity,thesis_value,printed_as,unit,rel_tol,abs_tol,"
-    "tolerance_reason,evidence,status,errata,note\n"
+    "tolerance_reason,evidence,status,errata,note,follows_from\n"
 )
-GOOD = "x.1,5,Eq 5.1,Q,0.32,,m^3/s,,0.01,rounding of the printed value,printed data,reproduced,,\n"
+GOOD = "x.1,5,Eq 5.1,Q,0.32,,m^3/s,,0.01,rounding of the printed value,printed data,reproduced,,,\n"
 
 
 def _write(tmp_path: Path, body: str, header: str = HEADER) -> Path:
@@ -62,17 +62,19 @@ def test_main_exit_code_reflects_failures(monkeypatch: pytest.MonkeyPatch, capsy
 
 
 def test_landing_sentence_counts_only_judged_rows_as_thesis_numbers() -> None:
-    """The landing page's sentence: rebuilt-only rows are counted apart, the rest add up to the ledger."""
+    """The landing page's sentence: rebuilt-only rows, coarse prints and restated inputs are counted apart."""
     import re
 
     from hoverlib.book import landing
 
     counts = replication.summary()
-    text = landing.summary_sentence(counts)
+    text = landing.summary_sentence(counts, replication.slips())
     total = int(counts.loc["all", "all"])
-    rebuilt = int(counts.loc["all", "rebuilt only"])
-    assert text.startswith(f"{total} ledger rows. {total - rebuilt} check a number the thesis prints: ")
-    assert f"{rebuilt} rebuilt only" in text and "thesis numbers" not in text
+    apart = {s: int(counts.loc["all", s]) for s in ("rebuilt only", "too coarse to check", "restated input")}
+    assert text.startswith(f"{total} ledger rows. {total - sum(apart.values())} check a number the thesis prints: ")
+    assert all(f"{n} {s}" in text for s, n in apart.items()) and "thesis numbers" not in text
+    n, m = replication.slips()
+    assert f"{n} independent slips in {m} rows" in text
     status = "|".join(map(re.escape, ledger.STATUSES))
     named = sum(int(n) for n, _ in re.findall(r"(\d+) (" + status + r") \(", text))
     assert named == total

@@ -51,7 +51,7 @@ def _resolve(item: str, listed: set[str]) -> str:
 
 def test_scope_lists_every_thesis_figure_and_table(table, thesis_text) -> None:
     expected = scope.thesis_items(thesis_text)
-    listed = list(table["item"])
+    listed = [i for i in table["item"] if not i.startswith("§")]  # statements of the text, not figures or tables
     missing = [i for i in expected if i not in listed]
     extra = [i for i in listed if i not in expected]
     assert not missing, f"data/scope.csv misses {missing}"

@@ -24,7 +24,8 @@ def test_the_ledger_tolerance_is_the_rounding_interval() -> None:
     for rid, r in chk.iterrows():
         within = abs(r["Q_printed"] - r["Q_rebuilt"]) <= float(LEDGER.loc[rid, "abs_tol"])
         assert within == bool(r["agrees"]), f"{rid}: ledger says within={within}, the interval says {r['agrees']}"
-        assert (LEDGER.loc[rid, "status"] == "reproduced") == bool(r["agrees"]) or rid in (
+        judged_agreeing = LEDGER.loc[rid, "status"] in ("reproduced", "too coarse to check")
+        assert judged_agreeing == bool(r["agrees"]) or rid in (
             ch5.cell_id(6, 5),  # ambiguous: agrees under the printed-precision reading only
         ), rid
 
@@ -42,7 +43,8 @@ def test_data_readme_item_2_quotes_the_rule() -> None:
 def test_weak_rows_are_noted_in_the_ledger() -> None:
     res = ch5.flow_rate_resolution(I)
     noted = {rid for rid in res.index if LEDGER.loc[rid, "note"].startswith("weak test")}
-    assert noted == set(res.index[res.weak])
+    coarse = {rid for rid in res.index if LEDGER.loc[rid, "status"] == "too coarse to check"}
+    assert noted | coarse == set(res.index[res.weak]) and coarse == {ch5.cell_id(-3, 0)}
     assert set(res.index[res.weak]) == {ch5.cell_id(0, 20), ch5.cell_id(-3, 0), ch5.cell_id(-2, 0)}
 
 

@@ -94,10 +94,17 @@ def test_design_sea_follows_the_input() -> None:
 # --------------------------------------------------------------------------- Table 8.3, Fig 8.2
 
 
+#: the two 5 rad/s cells that print |M|^2 alone for A + |M|^2 (errata-ch8-t8-3-w5)
+A_DROPPED = ("ch8.t8_3.C_den_const.w5", "ch8.t8_3.phi_u_den_const.w5")
+
+
 def test_table_8_3_tolerances_follow_their_rule() -> None:
     r = ch8.table_8_3_rebuilt(INPUTS).frame
     for _, c in r.iterrows():
         rid = ch8.t83_id(c["omega_rad_s"], c["column"])
+        if rid in A_DROPPED:  # judged on half a unit of the print (their errata entry)
+            assert float(LEDGER.loc[rid, "abs_tol"]) == 0.0005, rid
+            continue
         col = "abs_tol" if c["column"] == "gain_dB" else "rel_tol"
         assert float(LEDGER.loc[rid, col]) == pytest.approx(_ceil_sig(c["tolerance"]), rel=1e-9), rid
 

@@ -30,7 +30,7 @@ EPS = 1e-9  # "just": a relative step far above rounding of the error (1e-16) an
 
 @pytest.fixture(scope="module")
 def judged() -> tuple[pd.DataFrame, dict[str, float]]:
-    """The led and each row's rebuilt value (one rebuild of everything; fits are cached per process)."""
+    """The ledger and each row's rebuilt value (one rebuild of everything; fits are cached per process)."""
     led = ledger.load_ledger()
     card, _ = replication.check_all(led)
     return led, dict(zip(card["id"], card["rebuilt"], strict=True))

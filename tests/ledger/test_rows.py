@@ -12,9 +12,9 @@ from hoverlib import ledger
 
 HEADER = (
     "id,chapter,source,quantity,thesis_value,printed_as,unit,rel_tol,abs_tol,"
-    "tolerance_reason,evidence,status,errata,note\n"
+    "tolerance_reason,evidence,status,errata,note,follows_from\n"
 )
-GOOD = "x.1,5,Eq 5.1,Q,0.32,,m^3/s,,0.01,rounding of the printed value,printed data,reproduced,,\n"
+GOOD = "x.1,5,Eq 5.1,Q,0.32,,m^3/s,,0.01,rounding of the printed value,printed data,reproduced,,,\n"
 
 
 def _write(tmp_path: Path, body: str, header: str = HEADER) -> Path:
@@ -97,6 +97,9 @@ def test_vocabulary_is_closed() -> None:
     assert ledger.STATUSES == (
         "reproduced",
         "recovered (surrogate)",
+        "explained (working precision)",
+        "too coarse to check",
+        "restated input",
         "not identifiable",
         "misprint",
         "ambiguous",
@@ -170,3 +173,61 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def _tol_row(status: str, thesis: str, abs_tol: str, note: str = "", errata: str = "", follows: str = "") -> str:
+    reason = "rounding of the printed value"
+    return f"x.1,5,Eq 5.1,Q,{thesis},,m^3/s,,{abs_tol},{reason},printed data,{status},{errata},{note},{follows}\n"
+
+
+def test_a_reproduced_row_must_be_able_to_fail(tmp_path: Path) -> None:
+    """Half a unit on a one-digit print is exactly half the value: too coarse, on purpose."""
+    with pytest.raises(ValueError, match="must be able to fail"):
+        ledger.load_ledger(_write(tmp_path, _tol_row("reproduced", "0.001", "0.0005")))
+    with pytest.raises(ValueError, match="must be able to fail"):
+        ledger.load_ledger(_write(tmp_path, _tol_row("reproduced", "0.048", "0.049")))
+    assert len(ledger.load_ledger(_write(tmp_path, _tol_row("reproduced", "0.0011", "0.00005")))) == 1
+    assert len(ledger.load_ledger(_write(tmp_path, _tol_row("reproduced", "0", "0.005")))) == 1, "a printed 0 aside"
+    coarse = ledger.load_ledger(_write(tmp_path, _tol_row("too coarse to check", "0.001", "0.0005")))
+    assert coarse.loc[0, "status"] == "too coarse to check"
+    with pytest.raises(ValueError, match="can be judged"):
+        ledger.load_ledger(_write(tmp_path, _tol_row("too coarse to check", "0.32", "0.01")))
+
+
+def test_every_reproduced_row_of_the_ledger_can_fail() -> None:
+    led = ledger.load_ledger()
+    judged = led[led["status"].isin(["reproduced", "recovered (surrogate)"])]
+    for _, r in judged.iterrows():
+        thesis = float(r["thesis_value"])
+        tol = float(r["abs_tol"]) if r["abs_tol"] else float(r["rel_tol"]) * abs(thesis)
+        assert thesis == 0 or tol < abs(thesis) / 2, f"{r['id']}: tolerance {tol:g} of {thesis:g}"
+
+
+def test_restated_inputs_and_coarse_prints_are_no_checks(tmp_path: Path) -> None:
+    assert "restated input" not in ledger.CHECKS and "too coarse to check" not in ledger.CHECKS
+    with pytest.raises(ValueError, match="names the input"):
+        ledger.load_ledger(_write(tmp_path, _tol_row("restated input", "0.001", "0.0005")))
+
+
+def test_working_precision_is_judged_on_its_working_value() -> None:
+    row = _row("explained (working precision)", thesis="0.0275", abs_tol="0.0001")
+    assert ledger.check_row(row, 0.0281, 0.02756).ok
+    assert "no working-precision value" in ledger.check_row(row, 0.0281).message
+    assert "out of tolerance" in ledger.check_row(row, 0.0281, 0.0290).message
+    assert "the exact value agrees" in ledger.check_row(row, 0.02752, 0.02756).message
+
+
+def test_follows_from_names_a_slip_and_never_loops(tmp_path: Path) -> None:
+    root = _tol_row("misprint", "0.32", "0.01", errata="e1").replace("x.1", "x.root")
+    knock = _tol_row("misprint", "0.32", "0.01", errata="e1", follows="x.root").replace("x.1", "x.knock")
+    led = ledger.load_ledger(_write(tmp_path, root + knock))
+    assert ledger.independent(led) == 1
+    with pytest.raises(ValueError, match="not a ledger row"):
+        ledger.load_ledger(_write(tmp_path, knock))
+    good = _tol_row("reproduced", "0.32", "0.01").replace("x.1", "x.good")
+    with pytest.raises(ValueError, match="not a slip or a miss"):
+        ledger.load_ledger(_write(tmp_path, good + knock.replace("x.root", "x.good")))
+    a = _tol_row("misprint", "0.32", "0.01", errata="e1", follows="x.b").replace("x.1", "x.a")
+    b = _tol_row("misprint", "0.32", "0.01", errata="e1", follows="x.a").replace("x.1", "x.b")
+    with pytest.raises(ValueError, match="loops"):
+        ledger.load_ledger(_write(tmp_path, a + b))
