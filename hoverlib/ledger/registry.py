@@ -23,6 +23,7 @@ from typing import Any
 
 import pandas as pd
 
+from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults, claims_table, key_results, rows_of
 from hoverlib.ledger.report import format_card
 from hoverlib.ledger.rows import Check, check_row, load_ledger, record
 
@@ -222,6 +223,26 @@ class Chapter:
             raise KeyError(f"not rows of page {self.prefix!r}: {foreign}")
         card, _ = self.card(ids, inputs)
         return format_card(card, extra_digits=extra_digits)
+
+
+    @property
+    def chapter(self) -> str:
+        """The thesis chapter of the page: ``"7"`` for ``ch7``, ``"A"`` for ``appA``."""
+        return self.prefix.removeprefix("ch").removeprefix("app")
+
+    def claims(self, claims: Iterable[Claim], inputs: Any = None) -> ClaimsTable:
+        """The page's claims-and-verdicts table (:func:`~.claims.claims_table`), its rows judged from ``inputs``."""
+        claims = list(claims)
+        ids = rows_of(claims)
+        foreign = [r for r in ids if not r.startswith(self.prefix + ".")]
+        if foreign:
+            raise KeyError(f"not rows of page {self.prefix!r}: {foreign}")
+        card, _ = self.card(ids, inputs)
+        return claims_table(claims, card)
+
+    def key_results(self, ids: Iterable[str], inputs: Any = None, *, extra_digits: int = 1) -> KeyResults:
+        """The page's "Key results" box (:func:`~.claims.key_results`): rows ``ids`` and a link to the rest."""
+        return key_results(self.compare(ids, inputs, extra_digits=extra_digits), self.chapter, len(self.ids()))
 
 
 def chapter(prefix: str) -> Chapter:
