@@ -7,14 +7,17 @@ nothing is counted twice in two ways.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
 from hoverlib import ledger
-from hoverlib.book import scope
+from hoverlib.book import replication, scope
+from hoverlib.ledger import report
 
-__all__ = ["summary_sentence", "plot_summary", "scope_by_chapter"]
+__all__ = ["Summary", "summary", "summary_sentence", "scope_by_chapter"]
 
 #: one hatching per status, so that the stacked bars read in greyscale
 HATCHES = {
@@ -69,24 +72,50 @@ def summary_sentence(counts: pd.DataFrame, slips: tuple[int, int] | None = None)
     return text + "."
 
 
-def plot_summary(counts: pd.DataFrame) -> Figure:
-    """Stacked horizontal bars: rows per evidence class, split by status (one hatching per status)."""
-    _check_counts(counts)
-    fig = Figure(figsize=(7.5, 2.6))
-    ax = fig.add_subplot()
-    classes = list(ledger.EVIDENCE)
-    left = np.zeros(len(classes))
-    for status in ledger.STATUSES:
-        n = counts.loc[classes, status].to_numpy(float)
-        if not n.any():
-            continue
-        ax.barh(classes, n, left=left, hatch=HATCHES[status], edgecolor="0.2", facecolor="white", label=status)
-        left += n
-    ax.set_xlabel("ledger rows")
-    ax.invert_yaxis()
-    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False, fontsize="small")
-    fig.subplots_adjust(left=0.17, right=0.68, bottom=0.22, top=0.95)
-    return fig
+@dataclass(frozen=True)
+class Summary:
+    """The replication counts of the landing page: as a table, in one sentence, and as a chart.
+
+    ``counts`` is :func:`hoverlib.book.replication.summary`'s table; ``slips`` is
+    ``(independent slips, misprint rows)`` (:func:`hoverlib.book.replication.slips`).
+    """
+
+    counts: pd.DataFrame
+    slips: tuple[int, int] | None = None
+
+    def __post_init__(self) -> None:
+        _check_counts(self.counts)
+
+    def table(self) -> report.CountsTable:
+        """The counts, each linked to its rows on the Scorecard (:func:`~hoverlib.ledger.report.counts_table`)."""
+        return report.counts_table(self.counts)
+
+    def sentence(self) -> str:
+        """The counts in one sentence (:func:`summary_sentence`)."""
+        return summary_sentence(self.counts, self.slips)
+
+    def plot(self) -> Figure:
+        """Stacked horizontal bars: rows per evidence class, split by status (one hatching per status)."""
+        fig = Figure(figsize=(7, 2.8))
+        ax = fig.add_subplot()
+        classes = list(ledger.EVIDENCE)
+        left = np.zeros(len(classes))
+        for status in ledger.STATUSES:
+            n = self.counts.loc[classes, status].to_numpy(float)
+            if not n.any():
+                continue
+            ax.barh(classes, n, left=left, hatch=HATCHES[status], edgecolor="0.2", facecolor="white", label=status)
+            left += n
+        ax.set_xlabel("ledger rows")
+        ax.invert_yaxis()
+        ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False, fontsize="small")
+        fig.subplots_adjust(left=0.17, right=0.62, bottom=0.2, top=0.95)
+        return fig
+
+
+def summary() -> Summary:
+    """The landing page's :class:`Summary` of the shipped ledger (every page's rows rebuilt and judged)."""
+    return Summary(replication.summary(), replication.slips())
 
 
 def scope_by_chapter() -> pd.DataFrame:

@@ -18,7 +18,21 @@ BAD_INPUT = [
         lambda p: landing.summary_sentence(pd.DataFrame({"x": [1]})),
         r"expected the table of replication.summary\(\)",
     ),
+    Case(
+        "landing.Summary.not_counts",
+        lambda p: landing.Summary(pd.DataFrame({"x": [1]})),
+        r"expected the table of replication.summary\(\)",
+    ),
 ]
+
+
+def test_the_summary_draws_every_status_it_counts() -> None:
+    s = landing.summary()
+    fig = s.plot()
+    labels = set(fig.axes[0].get_legend_handles_labels()[1])
+    shown = {c for c in s.counts.columns if c != "all" and int(s.counts.loc["all", c])}
+    assert labels == shown
+    assert str(int(s.counts.loc["all", "all"])) in s.sentence()
 
 
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
