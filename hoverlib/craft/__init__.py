@@ -14,5 +14,8 @@
 :mod:`hoverlib.craft.sea`
     Chapter 8: the Pierson-Moskowitz spectrum (Eq 8.15) and the sea filters (Eqs 8.17a-8.19);
 :mod:`hoverlib.craft.surrogate`
-    the surrogate experiments of Chapter 7 (simulated traces, seeded noise).
+    the surrogate experiments of Chapter 7 (simulated traces, seeded noise);
+:mod:`hoverlib.craft.arm_speed`
+    the whirling-arm speed of a full-scale speed: Froude scaling in earth gravity or
+    in the arm's field from the hover balance.
 """

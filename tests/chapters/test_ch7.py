@@ -36,7 +36,8 @@ JUDGED = [r for r in ch7.ROWS if LEDGER.loc[r, "status"] in ("recovered (surroga
 
 
 def test_the_package_gathers_every_public_name_of_its_modules_once() -> None:
-    modules = [ch7.inputs, ch7.surrogates, ch7.surrogate_rows, ch7.identification, ch7.loop, ch7.height_loss]
+    modules = [ch7.inputs, ch7.surrogates, ch7.surrogate_rows, ch7.identification, ch7.loop, ch7.height_loss,
+               ch7.claims, ch7.figures]  # fmt: skip
     names = [n for m in modules for n in m.__all__]
     assert len(names) == len(set(names)), sorted({n for n in names if names.count(n) > 1})
     for m in modules:
@@ -114,6 +115,82 @@ def test_cut_record_needs_the_initial_state():
     b0, c0 = ch7.quadratic_3p3ft(INPUTS, "A_cut")
     assert abs(c0 / 676 - 1) > 0.5
     assert set(ch7.FIG7_14_READINGS.values()) == {"start", "A", "A_cut", "A_cut_x0"}
+
+
+def test_identifiability_defaults_to_the_pages_rows_and_writes_no_e_notation() -> None:
+    idf = ch7.identifiability(INPUTS)
+    assert idf.row_ids == tuple(ch7.NOT_IDENTIFIABLE)
+    tab = idf.table()
+    assert not tab["CR relative s.d."].str.contains("e").any()
+    assert tab.loc["ch7.eq7_2.zero_quad_const", "identifiable below noise"] == "0.0094 %"
+
+
+def test_the_flat_plate_on_the_fig_7_7_record_returns_eq_7_10s_pair() -> None:
+    """§7.1.3 read as the same record: the flat plate fitted to the Eq 7.10 surrogate returns about 575, not 676."""
+    rid = "ch7.eq7_11.same_record.quad_const"
+    assert LEDGER.loc[rid, "evidence"] == "surrogate" and LEDGER.loc[rid, "status"] == "ambiguous"
+    c = ch7.quantity(INPUTS, rid)
+    assert c == pytest.approx(576, rel=0.005)
+    assert (676 - c) / ch7.rebuilt_sd(INPUTS, rid) > 100  # far beyond the noise of the record
+    assert math.isclose(float(LEDGER.loc[rid, "rel_tol"]), ch7.tolerance(INPUTS, rid, 676.0), rel_tol=1e-9)
+    b, c1 = ch7.fit(INPUTS, "fig7_7_flat", "height").zpk.printed().pole_quadratics()[0]
+    assert b == pytest.approx(9.6, rel=0.01) and c1 == c
+    # not an artefact of the arm speed: the same at 40 ft/s
+    from hoverlib import ident
+    from hoverlib.craft import surrogate as S
+
+    e = S.surrogate_waves_10ft("third_order", rng=707, speed_ft_s=40.0)["height"]
+    q = ident.fit_tf(e, 1, 2, method=ch7.METHOD).zpk.printed().pole_quadratics()[0]
+    assert q[1] == pytest.approx(576, rel=0.005)
+
+
+def test_the_wrong_hold_absorbs_half_a_sample_of_lag() -> None:
+    """Below the pairs of Eq 7.1 the other-hold fit's extra phase is the half-sample lag w dt / 2."""
+    tab = ch7.hold_phase_lag(INPUTS, (100.0, 212.0))
+    extra = -tab.iloc[:, 0].astype(float).to_numpy()
+    half = tab.iloc[:, 1].astype(float).to_numpy()
+    np.testing.assert_allclose(extra, half, rtol=0.1)
+    assert list(ch7.hold_table(INPUTS).index) == [r.removeprefix("ch7.eq7_1.") for r in ch7.hold_sensitivity(INPUTS)]
+
+
+def test_the_two_scalings_flip_the_loops_verdict_on_the_height_loss() -> None:
+    """Earth-g Froude scaling puts the arm below the crossover (loop raises the loss), the 3 g field above it."""
+    w_c = ch7.loop_crossover(INPUTS)
+    assert ch7.encounter_frequency(INPUTS) < w_c < 24.0
+    tab = ch7.scalings(INPUTS)
+    ratios = {k: [float(x) for x in v.split("-")] for k, v in tab["loss with the loop / without"].items()}
+    earth, arm = ratios["earth gravity"], ratios["the arm's field (hover balance)"]
+    assert min(earth) > 1.0 > max(arm)
+    assert tab.loc["the arm's field (hover balance)", "field (g)"] == "3.1"
+
+
+def test_the_tables_and_figures_of_the_page() -> None:
+    t = ch7.readings_3p3ft(INPUTS)
+    assert list(t.index) == list(ch7.FIG7_14_READINGS) and t.loc["record cut at A, from rest", "c"] == "fails"
+    assert len(ch7.release_fits(INPUTS)) == 6
+    figures = [ch7.plot_fit(INPUTS, "fig7_2", residuals=True), ch7.plot_fit(INPUTS, "fig7_3"), ch7.plot_fig_7_4(INPUTS),
+               ch7.plot_fig_7_5(INPUTS), ch7.plot_fig_7_6(INPUTS), ch7.plot_fig_7_7(INPUTS),
+               ch7.plot_3p3ft(INPUTS, "7.14"), ch7.plot_g_ch(INPUTS, "fig7_17")]  # fmt: skip
+    for axes in figures:
+        assert axes[0].figure.get_size_inches()[0] == ch7.WIDTH_IN
+    with pytest.raises(ValueError, match="figure must be"):
+        ch7.plot_3p3ft(INPUTS, "7.16")
+    import matplotlib.pyplot as plt
+
+    plt.close("all")
+
+
+def test_the_claims_cover_the_chapter_and_read_their_verdicts() -> None:
+    table = ch7.LEDGER.claims(ch7.CLAIMS, INPUTS)
+    assert len(table) == len(ch7.CLAIMS)
+    verdict = dict(zip(table["claim"], table["verdict"], strict=True))
+    locus = next(c.claim for c in ch7.CLAIMS if c.claim.startswith("the root locus"))
+    assert "not reproduced (4)" in verdict[locus]
+    same = next(c.claim for c in ch7.CLAIMS if "by the same procedure" in c.claim)
+    assert "ambiguous (1)" in verdict[same]
+    assert set(ch7.KEY_ROWS) <= set(ch7.LEDGER.ids()) and 3 <= len(ch7.KEY_ROWS) <= 8
+    for rows in ch7.SECTION_ROWS.values():
+        assert set(rows) <= set(ch7.LEDGER.ids()) and len(rows) <= 6
 
 
 def test_identifiability_table_and_plot():

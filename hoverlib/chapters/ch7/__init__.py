@@ -12,12 +12,29 @@
 :mod:`hoverlib.chapters.ch7.loop`
     the loop of Fig 7.10 against Eq 7.12 (the root locus of Fig 7.12) and Fig 7.8;
 :mod:`hoverlib.chapters.ch7.height_loss`
-    the loss of hover height of §§7.1.2 and 7.1.4.
+    the loss of hover height of §§7.1.2 and 7.1.4, and the loop's effect on it at the
+    arm speeds of the two Froude scalings;
+:mod:`hoverlib.chapters.ch7.figures`
+    the page's figures of surrogate records with their fits, drawn for the book's column;
+:mod:`hoverlib.chapters.ch7.claims`
+    the page's claims and verdicts (:data:`CLAIMS`), key results (:data:`KEY_ROWS`) and
+    the rows each section compares (:data:`SECTION_ROWS`).
 
-Every public name of the six modules is a name of the package: ``ch7.fit(inputs, "fig7_2")``.
+Every public name of the seven modules is a name of the package: ``ch7.fit(inputs, "fig7_2")``.
 """
 
-from hoverlib.chapters.ch7 import height_loss, identification, inputs, loop, surrogate_rows, surrogates
+from hoverlib.chapters.ch7 import (
+    claims,
+    figures,
+    height_loss,
+    identification,
+    inputs,
+    loop,
+    surrogate_rows,
+    surrogates,
+)
+from hoverlib.chapters.ch7.claims import *  # noqa: F403
+from hoverlib.chapters.ch7.figures import *  # noqa: F403
 from hoverlib.chapters.ch7.height_loss import *  # noqa: F403
 from hoverlib.chapters.ch7.identification import *  # noqa: F403
 from hoverlib.chapters.ch7.inputs import *  # noqa: F403
@@ -32,4 +49,6 @@ __all__ = [
     *identification.__all__,
     *loop.__all__,
     *height_loss.__all__,
+    *claims.__all__,
+    *figures.__all__,
 ]

@@ -17,14 +17,25 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
 from hoverlib.chapters.ch7.inputs import LEDGER, Inputs
 from hoverlib.chapters.ch7.loop import encounter_frequency, nearest
-from hoverlib.craft import heave
+from hoverlib.craft import arm_speed, heave
 from hoverlib.craft.heave import DAMPING_7_12, WN_7_11, WN_7_12
 from hoverlib.thesis import models
 
-__all__ = ["LossCurves", "OMEGA_EXACT", "loss_curves", "loss_at", "ZETA_WAYS", "ZetaWays", "zeta_ways"]
+__all__ = [
+    "LossCurves",
+    "OMEGA_EXACT",
+    "loss_curves",
+    "loss_at",
+    "ZETA_WAYS",
+    "ZetaWays",
+    "zeta_ways",
+    "loop_crossover",
+    "scalings",
+]
 
 
 @dataclass(frozen=True)
@@ -148,7 +159,9 @@ class ZetaWays:
     ``zeta[way]`` and ``harmonic[way]`` are the dense first-harmonic curves (for ``"loop"``
     ``zeta`` is the closed-loop pair's damping ratio over a gain sweep); ``exact[way]`` are
     ``(zeta, loss)`` exact runs; ``eq_7_12`` the exact loss with Eq 7.12's pair (14, 380) as
-    the heave equation's mean damping and stiffness; ``open`` the open-loop loss (Eq 7.11).
+    the heave equation's mean damping and stiffness (a craft whose cushion itself were that
+    soft: no loop does this, because feedback does not change the cushion's stiffness
+    ``omega_n^2``, which the mean-height identity uses); ``open`` the open-loop loss (Eq 7.11).
     """
 
     omega_e: float
@@ -173,12 +186,14 @@ class ZetaWays:
         z0 = float(models.C_7_11[1]) / (2 * WN_7_11)
         ax.plot([z0], [1.0], "kx", ms=10, mew=2, label="Eq 7.11 (open loop)")
         ax.plot([DAMPING_7_12 / (2 * WN_7_12)], [self.eq_7_12 / self.open], "k*", ms=13,
-                label="Eq 7.12's pair as the heave equation (ζ 0.36, ω_n 19.5)")  # fmt: skip
+                label="a cushion as soft as Eq 7.12's pair (no loop does this)")  # fmt: skip
         ax.axhline(1.0, color="0.6", lw=0.8)
         ax.set_yscale("log")
+        top = max(float(np.max(h / self.open)) for h in self.harmonic.values())
+        ax.set_ylim(top=40 * top)  # room above the curves for the legend
         ax.set(xlabel="damping ratio ζ (mean of rise and drop)", ylabel="height loss / open-loop loss (log scale)",
                title=f"$\\omega_e$ = {self.omega_e:.3g} rad/s")  # fmt: skip
-        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
+        ax.legend(fontsize=8, loc="upper left")
         return ax
 
 
@@ -250,3 +265,53 @@ LEDGER.register("ch7.height_loss.eq7_12_ratio", lambda inputs: zeta_ways(inputs)
 LEDGER.register(
     "ch7.height_loss.loop_ratio", lambda inputs: float(zeta_ways(inputs).exact["loop"][1][1] / zeta_ways(inputs).open)
 )
+
+
+def loop_crossover(inputs: Inputs) -> float:
+    """Encounter frequency (rad/s) above which the nearest loop of Fig 7.12 lowers the height loss.
+
+    Where the first-harmonic loss with the loop closed equals the open-loop loss, on the
+    grid of :func:`loss_curves` (linear interpolation of the ratio); below it the loop
+    raises the loss, above it lowers it.
+
+    Raises
+    ------
+    ValueError
+        if the ratio does not cross one on the grid.
+    """
+    lc = loss_curves(inputs)
+    ratio = lc.loop_harmonic / lc.harmonic[lc.ratio] - 1.0
+    i = np.nonzero(np.diff(np.sign(ratio)) != 0)[0]
+    if i.size == 0:
+        raise ValueError("the nearest loop's height loss does not cross the open loop's on the grid")
+    k = int(i[0])
+    w0, w1, r0, r1 = lc.omega[k], lc.omega[k + 1], ratio[k], ratio[k + 1]
+    return float(w0 - r0 * (w1 - w0) / (r1 - r0))
+
+
+@functools.cache
+def scalings(inputs: Inputs) -> pd.DataFrame:
+    """The loop's effect on the height loss at the arm speeds of the two Froude readings (page table).
+
+    :func:`hoverlib.craft.arm_speed.arm_speeds` maps the assumed full-scale 30-35 kn to the
+    model in earth gravity (the surrogates' 25 ft/s lies in that range) and in the arm's
+    field from the hover balance (about 3 g). At each end the exact loss with the nearest
+    loop closed over the open-loop loss (``c_rise_over_c_drop``, waves of ``wavelength_ft``).
+    """
+    t = arm_speed.arm_speeds(wavelength_ft=inputs.wavelength_ft)
+    lo, hi = (f"{v:g}" for v in arm_speed.FULL_SCALE_SPEEDS_KN)
+    cr, cd = heave.damping_pair(inputs.c_rise_over_c_drop)
+    c_mean = (cr + cd) / 2
+    rows = []
+    for name, r in t.iterrows():
+        w = (float(r[f"w_e_{lo}"]), float(r[f"w_e_{hi}"]))
+        ratio = [loss_at(inputs, x, c_mean=c_mean, wn=WN_7_11, loop=True) / loss_at(inputs, x, c_mean=c_mean,
+                                                                                   wn=WN_7_11) for x in w]  # fmt: skip
+        rows.append({
+            "Froude scaling": {"earth g": "earth gravity", "hover balance": "the arm's field (hover balance)"}[name],
+            "field (g)": f"{r['g_ratio']:.2g}",
+            f"arm speed at {lo}-{hi} kn (ft/s)": f"{r[f'V_{lo}']:.0f}-{r[f'V_{hi}']:.0f}",
+            "ω_e (rad/s)": f"{w[0]:.0f}-{w[1]:.0f}",
+            "loss with the loop / without": f"{ratio[0]:.2f}-{ratio[1]:.2f}",
+        })  # fmt: skip
+    return pd.DataFrame(rows).set_index("Froude scaling")

@@ -25,12 +25,13 @@ import pandas as pd
 
 from hoverlib import ident, lti
 from hoverlib.chapters.ch7.inputs import LEDGER, Inputs
-from hoverlib.chapters.ch7.surrogate_rows import ROWS, quantity, zeta_of
-from hoverlib.chapters.ch7.surrogates import CHAIN_TRACES, METHOD, experiment, fit, point_a_time
+from hoverlib.chapters.ch7.surrogate_rows import ROWS, quantity, true_value, zeta_of
+from hoverlib.chapters.ch7.surrogates import CHAIN_TRACES, FIG7_14_READINGS, METHOD, experiment, fit, point_a_time
 from hoverlib.craft import heave
 from hoverlib.craft import lumped_parameter as lp
 from hoverlib.craft import surrogate as S
 from hoverlib.craft.heave.waves import FT_M
+from hoverlib.ledger.report import fmt_unc
 from hoverlib.thesis import constants, data, models
 
 __all__ = [
@@ -41,11 +42,15 @@ __all__ = [
     "release_table",
     "release_ratio_sd",
     "release_prediction",
+    "release_fits",
     "cost_profile_real_pole",
     "profile_table",
     "quadratic_3p3ft",
+    "readings_3p3ft",
     "pitch_distance_checks",
     "hold_sensitivity",
+    "hold_table",
+    "hold_phase_lag",
     "chain_traces",
 ]
 
@@ -142,6 +147,21 @@ def release_prediction(inputs: Inputs, index: int) -> np.ndarray:
     return lti.simulate_zpk(np.concatenate([z, [0.0, 0.0]]), p, k / wn2, e.t, e.u)
 
 
+def release_fits(inputs: Inputs) -> pd.DataFrame:
+    """The six releases of Fig 7.5 as a page table: first-swing ``zeta``, ``w_n`` (with s.d.), whole-record ``zeta``."""
+    zeta, wn = release_table(inputs)
+    zeta_w, _ = release_table(inputs, whole=True)
+    rows = []
+    for i, off in enumerate(S.RELEASE_OFFSETS_MM):
+        f = fit(inputs, "release", i)
+        sz = f.sd(lambda m: zeta_of(m.printed().pole_quadratics()[0]))
+        sw = f.sd(lambda m: m.printed().pole_quadratics()[0][1] ** 0.5)
+        rows.append({"release from (mm)": f"{off:+g}", "first swing: ζ": fmt_unc(zeta[i], sz, digits=1),
+                     "first swing: ω_n (rad/s)": fmt_unc(wn[i], sw, digits=1),
+                     "whole record: ζ": f"{zeta_w[i]:.2f}"})  # fmt: skip
+    return pd.DataFrame(rows).set_index("release from (mm)")
+
+
 # --------------------------------------------------------------------------- 7.1.3: Eqs 7.9-7.11
 
 
@@ -225,6 +245,26 @@ def quadratic_3p3ft(inputs: Inputs, reading: str = "A") -> tuple[float, float]:
     return float(q[0]), float(q[1])
 
 
+def readings_3p3ft(inputs: Inputs) -> pd.DataFrame:
+    """The readings of "sampling from A" (§7.1.5) as a page table: each fit's ``s^2 + b s + c``, or that it fails.
+
+    A fit fails when its ``c`` is off Eq 7.11's 676 by more than a factor 1.5 (then its
+    standard deviations mean nothing).
+    """
+    c_711 = float(models.C_7_11[-1])
+    rows = []
+    for name, r in FIG7_14_READINGS.items():
+        b, c = quadratic_3p3ft(inputs, r)
+        if abs(c / c_711 - 1) > 0.5:
+            rows.append({"reading": name, "b": "fails", "c": "fails"})
+            continue
+        f = fit(inputs, "fig7_14", r)
+        sb = f.sd(lambda m: m.printed().pole_quadratics()[0][0])
+        sc = f.sd(lambda m: m.printed().pole_quadratics()[0][1])
+        rows.append({"reading": name, "b": fmt_unc(b, sb, digits=1), "c": fmt_unc(c, sc, digits=1)})
+    return pd.DataFrame(rows).set_index("reading")
+
+
 def _rms_after_a(inputs: Inputs, reading: str) -> float:
     """rms misfit of a 3.3 ft fit over the samples after point A, against the noisy trace."""
     e = experiment(inputs, "fig7_14")["acceleration"]
@@ -272,6 +312,41 @@ def hold_sensitivity(inputs: Inputs) -> dict[str, float]:
         q1 = float(ROWS[rid].quantity(f_other.zpk))
         out[rid] = (q1 - q0) / q0
     return out
+
+
+def hold_table(inputs: Inputs) -> pd.DataFrame:
+    """:func:`hold_sensitivity` as a page table: each Eq 7.1 factor and how far the other hold moves it (%)."""
+    sens = hold_sensitivity(inputs)
+    return pd.DataFrame(
+        {"factor of Eq 7.1": [r.removeprefix("ch7.eq7_1.") for r in sens],
+         "printed": [f"{true_value(inputs, r):.6g}" for r in sens],
+         "moved by the other hold": [f"{100 * v:+.0f} %" for v in sens.values()]}
+    ).set_index("factor of Eq 7.1")  # fmt: skip
+
+
+def hold_phase_lag(inputs: Inputs, omegas: tuple[float, ...] = (50.0, 100.0, 212.0, 368.0)) -> pd.DataFrame:
+    """The half-sample lag a fit with the wrong hold absorbs: extra phase of the other-hold fit of Fig 7.2 (deg).
+
+    A staircase input (zero-order hold) lags the line through its samples (first-order
+    hold) by half a sample, ``dt / 2``. A fit that assumes the other hold sees the input
+    shifted by that much and moves its poles and zeros to supply (or remove) the phase
+    ``w dt / 2``. Per frequency ``w`` (rad/s; 212 and 368 are the two pairs of Eq 7.1): the
+    phase of the other-hold fit minus that of the true model (Eq 7.1 normalised), and
+    ``w dt / 2``.
+    """
+    e = experiment(inputs, "fig7_2")["alpha"]
+    other = "foh" if e.hold == "zoh" else "zoh"
+    f_other = ident.fit_tf(e, 1, 6, hold=other, method=METHOD)
+    true = S.normalised(models.G_alpha())
+    dt = float(inputs.surrogate_dt)
+    rows = []
+    for w in omegas:
+        p_true = float(np.angle(control.evalfr(true, 1j * w)))
+        p_fit = float(np.angle(control.evalfr(f_other.sys, 1j * w)))
+        extra = (p_fit - p_true + math.pi) % (2 * math.pi) - math.pi
+        rows.append({"ω (rad/s)": f"{w:g}", f"{other} fit's extra phase (deg)": f"{math.degrees(extra):.1f}",
+                     "half-sample lag ω dt/2 (deg)": f"{math.degrees(w * dt / 2):.1f}"})  # fmt: skip
+    return pd.DataFrame(rows).set_index("ω (rad/s)")
 
 
 # --------------------------------------------------------------------------- page helpers

@@ -122,9 +122,9 @@ class LoopFits:
     lag_pole: float
 
     def plot(self, axes=None):
-        """Fig 7.12: the root locus of the loop of Fig 7.10 around Eq 7.11, three ways, side by side.
+        """Fig 7.12: the root locus of the loop of Fig 7.10 around Eq 7.11, three ways, stacked.
 
-        Left, the lag at ``lag_pole``; middle, the lag fitted (the nearest structure); right,
+        Top, the lag at ``lag_pole``; middle, the lag fitted (the nearest structure); bottom,
         the lag that places Eq 7.12's pair exactly. Each panel is
         :meth:`hoverlib.craft.heave.NearestGain.plot`. The branches of one locus share its
         line; all but the first are left out of the legend (python-control labels each with
@@ -134,7 +134,7 @@ class LoopFits:
         import matplotlib.pyplot as plt
 
         if axes is None:
-            _, axes = plt.subplots(1, 3, figsize=(15, 5))
+            _, axes = plt.subplots(3, 1, figsize=(7, 9), layout="constrained")
         titles = [f"lag at p = {self.lag_pole:g} rad/s", "lag fitted: the nearest structure",
                   "lag fitted to place Eq 7.12's pair exactly"]  # fmt: skip
         for ax, fit, title in zip(axes, [self.at_lag, self.nearest, self.pair_only], titles, strict=True):
@@ -201,7 +201,7 @@ class Eq710Poles:
         return self.real_pole / self.pair_wn
 
     def plot(self, axes=None):
-        """Fig 7.8: the s-plane of Eq 7.10 (left, whole) and near the origin (right, with Eq 7.11).
+        """Fig 7.8: the s-plane of Eq 7.10 (top, whole) and near the origin (bottom, with Eq 7.11).
 
         The panels carry descriptive titles only; the page's caption names the thesis figure.
         Returns the two axes.
@@ -209,7 +209,7 @@ class Eq710Poles:
         import matplotlib.pyplot as plt
 
         if axes is None:
-            _, axes = plt.subplots(1, 2, figsize=(12, 4.2), gridspec_kw={"width_ratios": [1.6, 1]})
+            _, axes = plt.subplots(2, 1, figsize=(7, 5.6), layout="constrained")
         g = heave.third_order_heave()
         for ax, (xl, yl) in zip(axes, [((-1100, 60), (-60, 60)), ((-70, 5), (-32, 32))], strict=True):
             control.pole_zero_plot(g, ax=ax, xlim=xl, ylim=yl, title="", label="Eq 7.9 with Eq 7.10")

@@ -177,6 +177,8 @@ ROWS: dict[str, Row] = {
     # Eq 7.11, 7.12, 7.15, 7.16, 7.17
     "ch7.eq7_11.quad_s": Row(("fig7_9",), lambda m: _pr(m).pole_quadratics()[0][0], _truth("fig7_9")),
     "ch7.eq7_11.quad_const": Row(("fig7_9",), lambda m: _pr(m).pole_quadratics()[0][1], _truth("fig7_9")),
+    # §7.1.3's "same procedure as before" read as the same record: the flat plate fitted to the Fig 7.7a record
+    "ch7.eq7_11.same_record.quad_const": Row(("fig7_7_flat", "height"), lambda m: _pr(m).pole_quadratics()[0][1]),
     "ch7.eq7_12.lag_pole": Row(("fig7_11",), lambda m: _pr(m).real_poles[0], _truth("fig7_11")),
     "ch7.eq7_12.quad_s": Row(("fig7_11",), lambda m: _quads(m, 1)[0][0], _truth("fig7_11")),
     "ch7.eq7_12.quad_const": Row(("fig7_11",), lambda m: _quads(m, 1)[0][1], _truth("fig7_11")),
@@ -318,6 +320,11 @@ def identifiable_noise(inputs: Inputs, row_id: str) -> float:
     return float(inputs.surrogate_noise) * IDENTIFIABLE_RSD / rsd
 
 
+def _two_figures(x: float) -> str:
+    """``x`` to two significant figures, written out (``2100``, ``0.0094``), never in e-notation."""
+    return f"{float(f'{x:.2g}'):f}".rstrip("0").rstrip(".")
+
+
 @dataclass(frozen=True)
 class Identifiability:
     """The Cramér-Rao bound of some surrogate rows at the page's noise (:func:`identifiability`).
@@ -336,9 +343,10 @@ class Identifiability:
         out = []
         for rid in self.row_ids:
             rsd = self.rsd[rid]
+            below = 100 * self.noise * IDENTIFIABLE_RSD / rsd
             out.append({"id": rid, "true value": float(f"{self.true_value[rid]:.4g}"),
-                        "CR relative s.d.": f"{100 * rsd:.2g} %", "identifiable": rsd <= IDENTIFIABLE_RSD,
-                        "identifiable below noise": f"{100 * self.noise * IDENTIFIABLE_RSD / rsd:.2g} %"})  # fmt: skip
+                        "CR relative s.d.": f"{_two_figures(100 * rsd)} %", "identifiable": rsd <= IDENTIFIABLE_RSD,
+                        "identifiable below noise": f"{_two_figures(below)} %"})  # fmt: skip
         return pd.DataFrame(out).set_index("id")
 
     def plot(self, ax=None):
@@ -346,7 +354,7 @@ class Identifiability:
         import matplotlib.pyplot as plt
 
         if ax is None:
-            _, ax = plt.subplots(figsize=(8, 4))
+            _, ax = plt.subplots(figsize=(7, 4.5))
         noise = np.geomspace(1e-4, 0.1, 50)
         now = self.noise
         marks = "osd^v<>p*h"
@@ -360,8 +368,10 @@ class Identifiability:
         return ax
 
 
-def identifiability(inputs: Inputs, row_ids: list[str]) -> Identifiability:
+def identifiability(inputs: Inputs, row_ids: list[str] | None = None) -> Identifiability:
     """The Cramér-Rao bound of each of ``row_ids`` at the inputs' noise (``.table()``, ``.plot()``).
+
+    Default ``row_ids``: :data:`NOT_IDENTIFIABLE`, the rows the page tabulates.
 
     Raises
     ------
@@ -370,6 +380,8 @@ def identifiability(inputs: Inputs, row_ids: list[str]) -> Identifiability:
     KeyError
         for an id that is not a surrogate row.
     """
+    if row_ids is None:
+        row_ids = NOT_IDENTIFIABLE
     if isinstance(row_ids, str) or not len(row_ids):
         raise ValueError(f"identifiability needs a list of row ids, got {row_ids!r}")
     for rid in row_ids:

@@ -146,7 +146,10 @@ def fit(inputs: Inputs, name: str, *args) -> ident.FitResult:
     (whole record), ``"A"`` (cost summed from point A, model driven from the start),
     ``"A_cut"`` (record cut at A, zero initial state) or ``"A_cut_x0"`` (record cut at A,
     initial state estimated; started from the biased ``"start"`` fit, since the data-driven
-    start cannot represent an initial state).
+    start cannot represent an initial state). ``fit(inputs, "fig7_7_flat", trace)``: the
+    flat plate (1 zero, 2 poles, as Fig 7.9) fitted to the Fig 7.7 record of ``trace``, which
+    was simulated from Eq 7.10: §7.1.3's "applying the same procedure as before" read as the
+    same record.
 
     Raises
     ------
@@ -156,7 +159,8 @@ def fit(inputs: Inputs, name: str, *args) -> ident.FitResult:
         for a missing argument (the trace of ``"fig7_7"``, the release index, the reading
         of ``"fig7_14"``), a release index out of range or an unknown reading.
     """
-    needs = {"release": "the release index (0..5)", "fig7_7": "the trace ('height', 'p_cushion' or 'acceleration')",
+    trace = "the trace ('height', 'p_cushion' or 'acceleration')"
+    needs = {"release": "the release index (0..5)", "fig7_7": trace, "fig7_7_flat": trace,
              "fig7_14": "the reading ('start', 'A', 'A_cut' or 'A_cut_x0')"}  # fmt: skip
     if name in needs and not args:
         raise ValueError(f"fit({name!r}) needs {needs[name]}")
@@ -177,6 +181,8 @@ def fit(inputs: Inputs, name: str, *args) -> ident.FitResult:
         return ident.fit_tf(e, 0, 2, method=METHOD)
     if name == "fig7_7":
         return _fit_traces(experiment(inputs, "fig7_7"), 1, 3, (args[0],))
+    if name == "fig7_7_flat":
+        return _fit_traces(experiment(inputs, "fig7_7"), 1, 2, (args[0],))
     if name == "fig7_9":
         return _fit_traces(experiment(inputs, "fig7_9"), 1, 2, ("height", "p_cushion", "acceleration"))
     if name == "fig7_11":
