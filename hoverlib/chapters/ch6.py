@@ -1,4 +1,4 @@
-"""Ledger rebuilds of Chapter 6, system performance: the inner-loop height loss, the 40 % and the 22.4 %.
+"""Chapter 6, system performance: the inner-loop height loss, the 40 % and the 22.4 %, and their ledger rows.
 
 * §6.1.1 (Fig 6.2, Eqs 6.1-6.2): with the cushion-pressure loop alone the blade
   angle moves from 12° to 7° at the equilibrium cushion pressure, and the craft
@@ -16,6 +16,10 @@
   printed, so the reduction is a curve over speed (:func:`hoverlib.craft.heave.rms_reduction`).
   Fig 6.3's traces are simulated from the same models (:func:`wave_responses`, drawn by
   :meth:`WaveRuns.plot`): no noise, no surrogate identification, the printed models driven by the run.
+* both Froude readings of the arm speed (:mod:`hoverlib.craft.arm_speed`): an assumed
+  full-scale 30-35 kn in earth gravity (22-26 ft/s, where the surrogates' 25 ft/s lies) and
+  in the arm's field from the hover balance (about 3 g, 39-45 ft/s); the reduction and the
+  height-loss ratio at each (:func:`scaling_table`, :func:`reduction_in_field`).
 * §6.1.3 (Eqs 6.3-6.5): the aerodynamic drag ``D_aero = W C_DC (S_F/A_e) K`` with
   ``K = (rho g / 2) Fr^2 / (P_c / L)``, and what the measured 22.4 % reduction implies.
 
@@ -38,8 +42,9 @@ import numpy as np
 import pandas as pd
 
 from hoverlib import lti
-from hoverlib.craft import heave, static
-from hoverlib.ledger import Chapter
+from hoverlib.craft import arm_speed, heave, static
+from hoverlib.ledger import Chapter, report
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
@@ -58,6 +63,12 @@ __all__ = [
     "reduction_curves",
     "reduction_table",
     "height_loss_ratio",
+    "LossRatios",
+    "loss_ratios",
+    "FROUDE_READINGS",
+    "reduction_over",
+    "reduction_in_field",
+    "scaling_table",
     "reduction_at_arm",
     "wave_responses",
     "WaveRuns",
@@ -65,6 +76,9 @@ __all__ = [
     "aero_drag",
     "pc_ratio_for_drag_reduction",
     "drag_reduction_at_equilibrium",
+    "CLAIMS",
+    "KEY_ROWS",
+    "SECTION_ROWS",
 ]
 
 
@@ -156,16 +170,6 @@ class HeightLossCurve:
         ax.legend(fontsize=8)
         return ax
 
-    def plot(self, axes=None):
-        """Both panels side by side: :meth:`plot_map` (Fig 6.2, left) and :meth:`plot_loss` (right)."""
-        import matplotlib.pyplot as plt
-
-        if axes is None:
-            _, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-        self.plot_map(axes[0])
-        self.plot_loss(axes[1])
-        return axes
-
 
 @functools.cache
 def height_loss_curve(inputs: Inputs) -> HeightLossCurve:
@@ -246,6 +250,8 @@ class ReductionCurves:
     n_waves: int
     wavelength_ft: float
     arm_speed_ft_s: float
+    #: ``((low, high), name)`` of the arm speeds (ft/s) of 30-35 kn under each Froude reading, shaded by :meth:`plot`
+    froude_bands: tuple = ()
 
     def band(self, name: str, level: float = 0.40, steady: bool = False) -> tuple[float, float]:
         """Lowest and highest arm speed of the grid at which reading ``name`` reaches ``level``.
@@ -259,12 +265,13 @@ class ReductionCurves:
     def plot(self, ax=None, level: float = 0.40):
         """Fig 6.4 as a curve over arm speed (the thesis's run is one unknown speed of it).
 
-        Solid markers: the run over ``n_waves`` waves; open markers, dotted: endless waves.
+        Solid markers: the run over ``n_waves`` waves; open markers, dotted: endless waves;
+        shaded: the arm speeds of 30-35 kn under each Froude reading.
         """
         import matplotlib.pyplot as plt
 
         if ax is None:
-            _, ax = plt.subplots(figsize=(7.5, 4.5))
+            _, ax = plt.subplots(figsize=(7, 4))
         marks = {"nearest": ("-", "o"), "pair": ("--", "s"), "series": ("-.", "^")}
         short = {
             "nearest": "1: nearest loop",
@@ -277,12 +284,16 @@ class ReductionCurves:
                               label=f"{short[name]}, {self.n_waves} waves")  # fmt: skip
             ax.plot(self.speeds, 100 * self.steady[name], ":" + mk, color=line.get_color(), mfc="none", ms=3.5,
                     markevery=(2, 4), lw=1, label="  endless waves")  # fmt: skip
+        for (lo, hi), name in self.froude_bands:
+            ax.axvspan(lo, hi, color="0.9", zorder=0)
+            ax.annotate(name, ((lo + hi) / 2, 0.56), xycoords=("data", "axes fraction"), ha="center", fontsize=8)
         ax.axhline(100 * level, color="k", lw=0.8)
         ax.axhline(0, color="0.6", lw=0.8)
         ax.axvline(self.arm_speed_ft_s, color="0.6", lw=0.8, ls=":")
         ax.set(xlabel=f"arm speed over {self.wavelength_ft:g} ft waves (ft/s)",
                ylabel="rms heave-acceleration reduction (%)", xlim=(self.speeds[0], self.speeds[-1]))  # fmt: skip
-        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3)
+        ax.set_ylim(top=130)  # room above the curves for the legend
+        ax.legend(fontsize=8, loc="upper left", ncol=2)
         return ax
 
 
@@ -298,7 +309,11 @@ def reduction_curves(inputs: Inputs) -> ReductionCurves:
         cl = closed_loop_reading(inputs, name)
         run[name] = heave.rms_reduction(cl, ol, v, wavelength_ft=lam, n_waves=n)
         steady[name] = 1.0 - np.abs(cl(1j * w)) / np.abs(ol(1j * w))
-    return ReductionCurves(v, run, steady, n, lam, inputs.arm_speed_ft_s)
+    t = arm_speed.arm_speeds(wavelength_ft=lam)
+    lo, hi = (f"V_{k:g}" for k in arm_speed.FULL_SCALE_SPEEDS_KN)
+    bands = tuple(((float(t.loc[r, lo]), float(t.loc[r, hi])), {"earth g": "earth g", "hover balance": "3 g field"}[r])
+                  for r in FROUDE_READINGS)  # fmt: skip
+    return ReductionCurves(v, run, steady, n, lam, inputs.arm_speed_ft_s, bands)
 
 
 def reduction_table(inputs: Inputs) -> pd.DataFrame:
@@ -346,6 +361,91 @@ def height_loss_ratio(inputs: Inputs) -> dict[str, np.ndarray]:
     return out
 
 
+@dataclass(frozen=True)
+class LossRatios:
+    """Mean height loss with the loop closed over that with it open, against arm speed (:func:`loss_ratios`)."""
+
+    speeds: np.ndarray
+    ratio: dict[str, np.ndarray]
+    c_rise_over_c_drop: float
+    wavelength_ft: float
+
+    def plot(self, ax=None):
+        """The ratio of each physical loop against the arm speed, with 1 (no change) marked."""
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots(figsize=(7, 3.6))
+        for (name, ratio), style in zip(self.ratio.items(), ["-o", "--s"], strict=True):
+            ax.plot(self.speeds, ratio, style, ms=3.5, markevery=4, label=READINGS[name])
+        ax.axhline(1.0, color="0.6", lw=0.8)
+        ax.set(xlabel=f"arm speed over {self.wavelength_ft:g} ft waves (ft/s)", ylabel="height loss, on / off")
+        ax.legend(fontsize=8)
+        return ax
+
+
+def loss_ratios(inputs: Inputs) -> LossRatios:
+    """:func:`height_loss_ratio` with its speeds, drawable (:meth:`LossRatios.plot`)."""
+    return LossRatios(reduction_curves(inputs).speeds, height_loss_ratio(inputs), inputs.c_rise_over_c_drop,
+                      inputs.wavelength_ft)  # fmt: skip
+
+
+#: the two Froude readings of the arm speed (rows of :func:`hoverlib.craft.arm_speed.arm_speeds`), as named here
+FROUDE_READINGS = {"earth g": "earth gravity", "hover balance": "the arm's field (hover balance)"}
+
+
+def reduction_over(inputs: Inputs, name: str, speeds_ft_s: object) -> np.ndarray:
+    """rms reduction (fraction) of reading ``name`` over runs of ``n_waves`` waves at each of ``speeds_ft_s``."""
+    return heave.rms_reduction(closed_loop_reading(inputs, name), open_loop(), np.asarray(speeds_ft_s, dtype=float),
+                               wavelength_ft=inputs.wavelength_ft, n_waves=inputs.n_waves)  # fmt: skip
+
+
+def _field_speeds(inputs: Inputs, reading: str, n: int = 9) -> np.ndarray:
+    t = arm_speed.arm_speeds(wavelength_ft=inputs.wavelength_ft)
+    lo, hi = (f"V_{v:g}" for v in arm_speed.FULL_SCALE_SPEEDS_KN)
+    return np.linspace(float(t.loc[reading, lo]), float(t.loc[reading, hi]), n)
+
+
+def reduction_in_field(inputs: Inputs, name: str) -> float:
+    """Largest rms reduction (%) of reading ``name`` at the arm speeds of 30-35 kn in the hover-balance field.
+
+    The arm's field from the hover balance (:func:`hoverlib.craft.arm_speed.hover_balance_field`,
+    about 3 g) maps the assumed full-scale 30-35 kn to 39-45 ft/s; "up to" reads as the
+    largest reduction over that band.
+    """
+    return 100.0 * float(np.max(reduction_over(inputs, name, _field_speeds(inputs, "hover balance"))))
+
+
+@functools.cache
+def scaling_table(inputs: Inputs) -> report.WideTable:
+    """Per Froude reading of the arm speed: the speeds, each reading's rms reduction, the height-loss ratio.
+
+    Rows: earth gravity and the hover-balance field; columns: the arm speeds of 30-35 kn
+    (ft/s), the rms reduction (%) of each closed-loop reading over that band, and the mean
+    height loss on over off of the nearest loop (first harmonic, :func:`height_loss_ratio`'s
+    model).
+    """
+    cr, cd = heave.damping_pair(inputs.c_rise_over_c_drop)
+    near = heave.nearest_structure(inputs.lag_pole_rad_s)
+    short = {"nearest": "1: nearest loop", "pair": "2: Eq 7.12's pair", "series": "3: series lag"}
+    rows = []
+    for reading, label in FROUDE_READINGS.items():
+        v = _field_speeds(inputs, reading)
+        row = {"Froude scaling": label, "arm speed (ft/s)": f"{v[0]:.0f}-{v[-1]:.0f}"}
+        for name in READINGS:
+            r = 100 * reduction_over(inputs, name, v)
+            row[f"reduction, {short[name]} (%)"] = f"{int(round(r.min()))} to {int(round(r.max()))}"
+        w = 2 * np.pi * v / inputs.wavelength_ft
+        base = heave.height_loss_harmonic(w, wn=heave.WN_7_11, c_rise=cr, c_drop=cd)
+        loop = heave.height_loss_harmonic(w, wn=heave.WN_7_11, c_rise=cr, c_drop=cd, gain=near.gain,
+                                          lag_pole=near.lag_pole) / base  # fmt: skip
+        row["height loss on / off, 1"] = f"{loop.min():.2f}-{loop.max():.2f}"
+        rows.append(row)
+    df = pd.DataFrame(rows).set_index("Froude scaling")
+    cols = list(df.columns)
+    return report.wide_table(df, groups=[cols[:3], cols[3:]])
+
+
 def wave_responses(inputs: Inputs, speed_ft_s: float | None = None) -> pd.DataFrame:
     """Fig 6.3's traces simulated: the run over the 10 ft waves with the control off and on.
 
@@ -391,7 +491,7 @@ class WaveRuns:
         """
         import matplotlib.pyplot as plt
 
-        fig, axes = plt.subplots(2, len(self.speeds), figsize=(4.6 * len(self.speeds), 5.2), sharex="col",
+        fig, axes = plt.subplots(2, len(self.speeds), figsize=(3.5 * len(self.speeds), 5.6), sharex="col",
                                  squeeze=False)  # fmt: skip
         styles = {"off": ("k", "-", "control off (Eq 7.11)"), "nearest": ("C0", "--", "on: 1, nearest loop"),
                   "series": ("C3", "-.", "on: 3, series lag")}  # fmt: skip
@@ -407,9 +507,9 @@ class WaveRuns:
             axes[1, j].set_xlabel("time (s)")
         axes[0, 0].set_ylabel("heave height / wave height")
         axes[1, 0].set_ylabel("heave acceleration\n(wave heights / s²)")
-        fig.tight_layout(rect=(0, 0.07, 1, 1))
+        fig.tight_layout(rect=(0, 0.09, 1, 1))
         handles, labels = axes[0, 0].get_legend_handles_labels()
-        fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=4)
+        fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=2)
         return axes
 
 
@@ -442,6 +542,8 @@ for _name in READINGS:
 LEDGER.register("ch6.fig6_4.band40_low.nearest", lambda inputs: reduction_curves(inputs).band("nearest")[0])
 LEDGER.register("ch6.fig6_4.band40_high.nearest", lambda inputs: reduction_curves(inputs).band("nearest")[1])
 LEDGER.register("ch6.fig6_4.band40_low.series", lambda inputs: reduction_curves(inputs).band("series")[0])
+for _name in ("nearest", "pair"):
+    LEDGER.register(f"ch6.fig6_4.reduction_field.{_name}", lambda inputs, n=_name: reduction_in_field(inputs, n))
 
 
 # --------------------------------------------------------------------------- §6.1.3: drag, Eqs 6.3-6.5
@@ -504,3 +606,60 @@ LEDGER.register(
     "ch6.eq6_4.drag_reduction",
     lambda inputs: drag_reduction_at_equilibrium(pc_ratio_for_drag_reduction(inputs.drag_reduction_pct)),
 )
+
+
+# --------------------------------------------------------------------------- the page's claims and key results
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "with the cushion-pressure loop alone the blade angle moves from 12 to 7 degrees and the craft settles "
+        "lower, h_L = h_E - h_B, because P_c = f(alpha, h) (§6.1.1, Eqs 6.1-6.2, Fig 6.2)",
+        rows=("ch6.eq6_2.h_L.hE+2", "ch6.eq6_2.h_L.hE+4", "ch6.eq6_2.h_L.hE+6"),
+        why="Table 5.1 gives a loss of 2.5-25 mm at the same pressure, the order of the hover gap; the thesis "
+        "prints neither h_E nor h_L",
+        section="ch6-inner-loop",
+    ),
+    Claim(
+        "with the acceleration loop the heave acceleration over the 10 ft waves falls by up to 40 % rms "
+        "(§6.1.2, Figs 6.3-6.4)",
+        rows=("ch6.fig6_4.reduction.nearest", "ch6.fig6_4.reduction.pair", "ch6.fig6_4.reduction.series",
+              "ch6.fig6_4.reduction_field.nearest", "ch6.fig6_4.reduction_field.pair"),  # fmt: skip
+        why="the arm speed is not printed: the loops of Fig 7.10 give 40-50 % at the 39-45 ft/s of the arm's "
+        "field, -11 to 7 % at the earth-gravity 22-26 ft/s; only the series reading, no loop, gives 40 % there",
+        errata="errata-ch6-forty-percent",
+    ),
+    Claim(
+        "the mean level of heave height dropped with the control on, possibly through a non-linear damping "
+        "(§6.1.2)",
+        verdict="rebuilt only",
+        why="the damping of Eqs 7.6-7.8 deepens the loss where the loops hardly attenuate (below 33-35 ft/s) and "
+        "reduces it where they reach 40 %: no speed gives both with a loop",
+        section="ch6-mean-height",
+    ),
+    Claim(
+        "D_aero depends on P_c, so at a constant Froude number the drag with the control on and off can be "
+        "compared; the control cuts the drag by 22.4 % (§6.1.3, Eqs 6.4-6.5, Fig 6.6)",
+        rows=("ch6.eq6_5.pc_ratio", "ch6.eq6_4.drag_reduction"),
+        why="with the cushion carrying the craft (W = P_c A_e), D_aero is the profile drag and does not depend "
+        "on P_c: Eqs 6.4-6.5 explain none of the 22.4 %",
+        errata="errata-ch6-drag",
+    ),
+)
+
+#: the rows of the page's "Key results" box
+KEY_ROWS: tuple[str, ...] = (
+    "ch6.eq6_2.h_L.hE+4",
+    "ch6.fig6_4.reduction.nearest",
+    "ch6.fig6_4.reduction.series",
+    "ch6.fig6_4.reduction_field.nearest",
+    "ch6.fig6_4.band40_low.nearest",
+    "ch6.eq6_4.drag_reduction",
+)
+
+#: the few rows each section of the page compares
+SECTION_ROWS: dict[str, tuple[str, ...]] = {
+    "h_L": ("ch6.eq6_2.h_L.hE+2", "ch6.eq6_2.h_L.hE+4", "ch6.eq6_2.h_L.hE+6"),
+    "forty": ("ch6.fig6_4.reduction.nearest", "ch6.fig6_4.reduction.pair", "ch6.fig6_4.reduction.series",
+              "ch6.fig6_4.max.nearest", "ch6.fig6_4.band40_low.nearest", "ch6.fig6_4.band40_high.nearest"),
+    "drag": ("ch6.eq6_5.pc_ratio", "ch6.eq6_4.drag_reduction"),
+}  # fmt: skip

@@ -67,6 +67,36 @@ def test_reduction_bands_and_amplification_below_resonance() -> None:
     assert rc.arm_speed_ft_s == INPUTS.arm_speed_ft_s
 
 
+def test_the_arm_field_puts_the_loops_at_forty_percent_and_flips_the_height_loss() -> None:
+    """In earth gravity 30-35 kn is 22-26 ft/s (loops: almost no attenuation, deeper loss); in the 3 g field
+    39-45 ft/s (loops: 40-50 %, shallower loss)."""
+    from hoverlib.craft import arm_speed
+
+    v = np.linspace(arm_speed.model_speed_ft_s(30.0, arm_speed.hover_balance_field()),
+                    arm_speed.model_speed_ft_s(35.0, arm_speed.hover_balance_field()), 9)  # fmt: skip
+    near = 100 * np.max(ch6.reduction_over(INPUTS, "nearest", v))
+    assert near == pytest.approx(ch6.reduction_in_field(INPUTS, "nearest"))
+    assert 39.5 < near < 45 and 45 < ch6.reduction_in_field(INPUTS, "pair") < 55
+    t = ch6.scaling_table(INPUTS)
+    assert list(t.index) == list(ch6.FROUDE_READINGS.values())
+    lo, hi = (float(x) for x in t.iloc[0]["height loss on / off, 1"].split("-"))
+    assert lo > 1.0 and hi > 1.0  # earth gravity: the loop deepens the loss
+    lo, hi = (float(x) for x in t.iloc[1]["height loss on / off, 1"].split("-"))
+    assert hi < 1.0  # the arm's field: it reduces it
+    rc = ch6.reduction_curves(INPUTS)
+    assert [name for _, name in rc.froude_bands] == ["earth g", "3 g field"]
+    assert rc.froude_bands[0][0][0] < INPUTS.arm_speed_ft_s < rc.froude_bands[0][0][1]
+
+
+def test_loss_ratios_draw_and_the_claims_read_the_ledger() -> None:
+    lr = ch6.loss_ratios(INPUTS)
+    assert set(lr.ratio) == {"nearest", "pair"} and len(lr.plot().get_lines()) == 3
+    table = ch6.LEDGER.claims(ch6.CLAIMS, INPUTS)
+    assert len(table) == len(ch6.CLAIMS) and "ambiguous (5)" in table["verdict"].iloc[1]
+    assert set(ch6.KEY_ROWS) <= set(ch6.LEDGER.ids())
+    assert all(set(rows) <= set(ch6.LEDGER.ids()) for rows in ch6.SECTION_ROWS.values())
+
+
 def test_fig_6_3_traces_give_the_fig_6_4_reduction() -> None:
     """The traces of Fig 6.3 and the reduction of Fig 6.4 come from one run: rms on the waves agrees."""
     r = ch6.wave_responses(INPUTS)
