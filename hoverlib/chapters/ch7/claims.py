@@ -60,7 +60,7 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         "this non-linearity leads to a loss of heave height over the waves (§7.1.2)",
         rows=_ids("height_loss.open_arm", "height_loss.open_resonance", "height_loss.harmonic_error"),
-        why="an exact identity: the craft rides lower by (C_rise - C_drop) times the mean gap speed over 2 omega_n^2",
+        why="an exact identity: the craft rides lower in proportion to C_rise - C_drop and to the mean gap speed",
         section="ch7-height-loss",
     ),
     Claim(
