@@ -39,8 +39,10 @@ __all__ = [
 #: one foot in metres.
 FT_M = 0.3048
 #: Whirling-arm speed used for the surrogate wave runs (a choice: the thesis text does
-#: not state it). Froude-scaling an assumed full-scale 30-35 kn to the 0.19-scale model gives
-#: 30..35 kn * 0.514 * sqrt(0.19) = 6.7..7.8 m/s; 25 ft/s = 7.6 m/s lies in that range.
+#: not state it). Froude-scaling an assumed full-scale 30-35 kn to the 0.19-scale model in
+#: earth gravity gives 30..35 kn * 0.514 * sqrt(0.19) = 6.7..7.8 m/s; 25 ft/s = 7.6 m/s lies in
+#: that range. In the arm's field from the hover balance (about 3 g) the same speeds are
+#: 39-45 ft/s (:func:`hoverlib.craft.arm_speed.arm_speeds`).
 ARM_SPEED_FT_S = 25.0
 #: Distance ``L`` of the pitching transient over the 3.3 ft waves, section 7.1.5 / Fig 7.14.
 CUSHION_LENGTH_FT = 4.125
