@@ -21,7 +21,12 @@ names of the modules that rebuild the chapter, one section each:
 :mod:`hoverlib.chapters.ch8.simulation`
     the simulations of Figs 8.3-8.6;
 :mod:`hoverlib.chapters.ch8.sea_states`
-    one design across the sea states, the worst-case design and the gain schedule.
+    one design across the sea states, the worst-case design and the gain schedule;
+:mod:`hoverlib.chapters.ch8.assumptions`
+    what the optimum assumes, tested: the output ``g``, the control channel, the noise
+    floor and the actuation lag (margins and cost with the lag in the loop);
+:mod:`hoverlib.chapters.ch8.claims`
+    the page's claims and verdicts (:data:`CLAIMS`) and its key results (:data:`KEY_ROWS`).
 
 The thesis numbers two equations 8.16 and two 8.17; this book calls them
 8.16a/8.16b and 8.17a/8.17b in order of appearance (8.16a ``S = |D|^2 s_1``,
@@ -35,6 +40,8 @@ and is cached on it; results on the printed tables alone take none.
 
 from __future__ import annotations
 
+from hoverlib.chapters.ch8 import assumptions as ch8_assumptions
+from hoverlib.chapters.ch8 import claims as ch8_claims
 from hoverlib.chapters.ch8 import common as ch8_common
 from hoverlib.chapters.ch8 import design as ch8_design
 from hoverlib.chapters.ch8 import sea as ch8_sea
@@ -44,6 +51,8 @@ from hoverlib.chapters.ch8 import spectrum_checks as ch8_spectrum_checks
 from hoverlib.chapters.ch8 import table8_2 as ch8_table8_2
 from hoverlib.chapters.ch8 import table8_3 as ch8_table8_3
 from hoverlib.chapters.ch8 import working_precision as ch8_working_precision
+from hoverlib.chapters.ch8.assumptions import *  # noqa: F403
+from hoverlib.chapters.ch8.claims import *  # noqa: F403
 from hoverlib.chapters.ch8.common import *  # noqa: F403
 from hoverlib.chapters.ch8.design import *  # noqa: F403
 from hoverlib.chapters.ch8.sea import *  # noqa: F403
@@ -54,7 +63,7 @@ from hoverlib.chapters.ch8.table8_2 import *  # noqa: F403
 from hoverlib.chapters.ch8.table8_3 import *  # noqa: F403
 from hoverlib.chapters.ch8.working_precision import *  # noqa: F403
 
-#: every public name of the nine modules (each module's own ``__all__``)
+#: every public name of the eleven modules (each module's own ``__all__``)
 __all__ = [
     *ch8_common.__all__,
     *ch8_sea.__all__,
@@ -65,4 +74,6 @@ __all__ = [
     *ch8_sea_states.__all__,
     *ch8_working_precision.__all__,
     *ch8_spectrum_checks.__all__,
+    *ch8_assumptions.__all__,
+    *ch8_claims.__all__,
 ]

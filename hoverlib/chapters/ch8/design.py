@@ -113,7 +113,7 @@ class GainStudy:
 
     def plot(self, axes=None):  # noqa: ANN001, ANN201 (matplotlib)
         """Root locus of Eq 8.17b with the lag, and the rms of ``g`` against ``K`` with and without it; the axes."""
-        axes = axes_or_new(axes, 1, 2, (12, 4.5), wspace=0.3)
+        axes = axes_or_new(axes, 2, 1, (7, 8.4), hspace=0.35)
         L1 = self.loop_gain
         gains = np.concatenate([np.logspace(-2, math.log10(self.k_max), 150),
                                 np.logspace(math.log10(self.k_max), 3, 60)])  # fmt: skip

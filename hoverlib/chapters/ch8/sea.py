@@ -27,6 +27,7 @@ from scipy.optimize import minimize_scalar
 
 from hoverlib.chapters.ch8.common import LEDGER, MARKERS, ax_or_current, axes_or_new, fmt, half, mag, printed
 from hoverlib.craft import sea
+from hoverlib.ledger import report
 from hoverlib.thesis import data
 
 __all__ = [
@@ -323,9 +324,21 @@ class Table81Rebuild:
             rows.append(rec)
         return pd.DataFrame(rows).set_index("Beaufort")
 
+    def coefficient_table(self) -> report.WideTable:
+        """The five coefficients of :meth:`table`, printed and refitted on two rows per Beaufort number.
+
+        As the page shows it (:func:`hoverlib.ledger.report.wide_table`, so that no cell holds two
+        numbers and the table fits the text column).
+        """
+        return report.wide_table(self.table()[list(COEFFS)], pair_sep=" | ", pair_names=("printed", "refit"))
+
+    def error_table(self) -> report.WideTable:
+        """The rest of :meth:`table` (the differences, tolerances, errors and conditioning), in groups that fit."""
+        return report.wide_table(self.table().drop(columns=list(COEFFS)), max_columns=3)
+
     def plot(self, axes=None):  # noqa: ANN001, ANN201 (matplotlib)
         """Each row: Eq 8.15, the printed filter and the two refits, one panel per Beaufort number; the axes."""
-        axes = np.ravel(axes_or_new(axes, 2, 4, (14, 6), wspace=0.3, hspace=0.4))
+        axes = np.ravel(axes_or_new(axes, 4, 2, (7, 9), wspace=0.3, hspace=0.55))
         for ax, b in zip(axes, beaufort_numbers(), strict=True):
             h = wave_height(b)
             w = np.linspace(0.02, 6 * sea.peak_frequency(h), 500)
@@ -476,7 +489,7 @@ class RangeDependence:
 
     def plot(self, axes=None):  # noqa: ANN001, ANN201 (matplotlib)
         """The rms deviation and two rows' coefficients against ``w_max``, three panels; the axes."""
-        axes = axes_or_new(axes, 1, 3, (13, 3.8), wspace=0.3)
+        axes = axes_or_new(axes, 3, 1, (7, 9.6), hspace=0.45)
         rr = self.reading
         for crit, mk in (("amplitude", "o-"), ("power", "s--")):
             dev = self.deviation[crit]

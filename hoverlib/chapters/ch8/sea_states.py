@@ -26,6 +26,7 @@ from hoverlib.chapters.ch8.design import design_loop, thesis_c
 from hoverlib.chapters.ch8.sea import beaufort_numbers, wave_height
 from hoverlib.chapters.ch8.table8_3 import controller_db, table_8_3
 from hoverlib.craft import sea
+from hoverlib.ledger import report
 
 __all__ = [
     "SeaStates",
@@ -61,6 +62,15 @@ class SeaStates:
             f = (lambda x: f"{x:.2f}") if col.startswith("regret") else (lambda x: fmt(x, 3))
             out[col] = [f(x) if math.isfinite(x) else "unstable" for x in ss[col]]
         return pd.DataFrame(out, index=ss.index)
+
+    def page_table(self) -> report.WideTable:
+        """:meth:`table` as the page shows it: the open loop and one group per design (its rms and regret)."""
+        t = self.table()
+        designs = [c.removeprefix("regret ") for c in t.columns if c.startswith("regret ")]
+        groups = [["rms open", *(f"rms {d}" for d in designs[:1]), *(f"regret {d}" for d in designs[:1])]]
+        groups += [[f"rms {d}", f"regret {d}"] for d in designs[1:]]
+        groups[-1].append("rms own design (scheduled)")
+        return report.wide_table(t, groups=groups)
 
     def plot(self, ax=None):  # noqa: ANN001, ANN201 (matplotlib)
         """rms of ``g`` against the Beaufort number: open loop and every design; the axes."""

@@ -74,7 +74,7 @@ class Simulation:
         else:
             txt = f"closed loop UNSTABLE (largest Re(pole) = {self.max_re_pole:+.3f} 1/s): not simulated"
         ax.text(0.01, 0.97, txt, transform=ax.transAxes, va="top", fontsize=8)
-        ax.set(xlabel="t (s)", ylabel="g")
+        ax.set(xlabel="t (s)", ylabel="heave g (m)")
         ax.legend(fontsize=7, loc="lower right")
         return ax
 

@@ -33,6 +33,7 @@ from hoverlib.chapters.ch8.common import (
 from hoverlib.chapters.ch8.sea import COEFFS, beaufort_numbers, printed_coefficients
 from hoverlib.craft import heave, sea
 from hoverlib.craft.design_problem import plant_reconstruction
+from hoverlib.ledger import report
 from hoverlib.thesis import constants, data
 
 __all__ = [
@@ -227,6 +228,13 @@ class Table82Rebuild:
                 "|P| reconstruction": [f"{x:.4f}" for x in p["reconstruction"]],
             }
         ).set_index("ω (rad/s)")
+
+    def page_table(self) -> report.WideTable:
+        """:meth:`table` as the page shows it: the ``|D|`` columns, then the ``|P|`` columns in two groups."""
+        t = self.table()
+        d = [c for c in t.columns if c.startswith("|D|")]
+        p = [c for c in t.columns if c.startswith("|P|")]
+        return report.wide_table(t, groups=[d, p[:3], p[3:]])
 
 
 def table_8_2_rebuilt(inputs: Inputs) -> Table82Rebuild:

@@ -26,6 +26,7 @@ from scipy.optimize import least_squares
 from hoverlib import tables, wiener
 from hoverlib.chapters.ch8.common import LEDGER, Inputs, fmt, halves, mag, omega_id, printed
 from hoverlib.chapters.ch8.table8_2 import abs_d, abs_d_tolerance, plant_candidates, table_8_2
+from hoverlib.ledger import report
 from hoverlib.thesis import data
 
 __all__ = [
@@ -155,6 +156,10 @@ class Table83Rebuild:
         df.index.name = "ω (rad/s)"
         return df
 
+    def page_table(self) -> report.WideTable:
+        """:meth:`table` as the page shows it: printed and rebuilt on two rows, four columns per group."""
+        return report.wide_table(self.table(), pair_sep=" | ", max_columns=4)
+
 
 @functools.cache
 def table_8_3_rebuilt(inputs: Inputs) -> Table83Rebuild:
@@ -202,6 +207,10 @@ class LocalCheck:
         df.index = [f"{w:g}" for w in df.index]
         df.index.name = "ω (rad/s)"
         return df.replace({True: "✓", False: "✗"})
+
+    def page_table(self) -> report.WideTable:
+        """:meth:`table` as the page shows it, in two groups of columns."""
+        return report.wide_table(self.table(), max_columns=6)
 
 
 @functools.cache
