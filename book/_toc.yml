@@ -27,6 +27,7 @@ parts:
       - file: appE_powell
       - file: appF_modified_heave
       - file: appG_wiener
+      - file: tables_8_1_to_8_3
   - caption: Using hoverlib
     numbered: false
     chapters:
