@@ -10,7 +10,7 @@ choices that decide what its optimum means for a craft:
   ``g - D v`` that asks of the cushion;
 * **the control channel.** ``u`` enters through ``P``, the path of the waves. Chapter 7
   models a control force on the craft (Eq 7.4 with a force term, the loop of Fig 7.10),
-  whose displacement response is ``1/C(s)``: :func:`force_channel` (scaled to unit static
+  whose displacement response is ``1/Delta(s)``: :func:`force_channel` (scaled to unit static
   gain) and :func:`channel_comparison` design with it;
 * **the noise floor.** ``|M|^2 = 0.001`` (Table 8.3) sets how far the optimum can go:
   :func:`noise_floor` repeats the design over other noise powers;
@@ -171,13 +171,14 @@ def gap_demand(inputs: Inputs) -> GapDemand:
 
 
 def force_channel(inputs: Inputs) -> control.TransferFunction:
-    """Chapter 7's control channel to the heave displacement, ``C(0)/C(s)``, with ``C(s)`` the plant's denominator.
+    """Chapter 7's control channel to the heave displacement, ``Delta(0)/Delta(s)``, ``Delta`` the plant's denominator.
 
-    Eq 7.4 with a control force ``f`` per unit mass, ``h'' + 2 zeta w_n (h' - h_w') + w_n^2 (h - h_w) = f``,
-    gives ``h = P h_w + f / C(s)`` (the force acts on the craft, not through the cushion's
-    following of the surface, which is ``P``). Written for ``u = f / C(0)``, the force per
+    Eq 7.4 with a control force ``f`` per unit mass (``Delta(s)`` is Eq 7.11's characteristic
+    polynomial, which the thesis calls ``C(s)``), ``h'' + 2 zeta w_n (h' - h_w') + w_n^2 (h - h_w) = f``,
+    gives ``h = P h_w + f / Delta(s)`` (the force acts on the craft, not through the cushion's
+    following of the surface, which is ``P``). Written for ``u = f / Delta(0)``, the force per
     unit of static displacement, the channel has unit static gain like ``P``:
-    ``h = P h_w + [C(0)/C(s)] u``. The gain from blade angle to force is not printed.
+    ``h = P h_w + [Delta(0)/Delta(s)] u``. The gain from blade angle to force is not printed.
     """
     den = np.asarray(design_problem(inputs).plant.den[0][0], dtype=float)
     den = den / den[0]

@@ -13,10 +13,7 @@ from hoverlib.chapters.ch8.table8_2 import TABLE_8_2_ROWS
 from hoverlib.chapters.ch8.table8_3 import TABLE_8_3_ROWS
 from hoverlib.ledger.claims import Claim
 
-__all__ = ["CLAIMS", "KEY_ROWS", "COMPANION"]
-
-#: The companion page that holds the cell-by-cell forensics of Tables 8.1-8.3.
-COMPANION = "tables_8_1_to_8_3"
+__all__ = ["CLAIMS", "KEY_ROWS"]
 
 CLAIMS: tuple[Claim, ...] = (
     Claim(
@@ -36,8 +33,9 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         "The optimal closed loop is H = PP*DD*/(psi psi*) (Eq 8.13, Eq G8).",
         verdict="misprint",
-        errata="errata-appG-g8",
-        why="That is the unrealisable two-sided filter; the realisable optimum takes the causal part.",
+        errata="errata-ch8-t8-3-formulas",
+        why="Its two forms disagree, and the first is Eq G8, the unrealisable two-sided filter; the realisable "
+        "optimum takes the causal part.",
     ),
     Claim(
         "The sea is the Pierson-Moskowitz spectrum with A = 4.894 and B = 3.1094/h_w^2 (Eq 8.15).",
@@ -126,7 +124,7 @@ CLAIMS: tuple[Claim, ...] = (
 #: The rows of the page's "Key results" box.
 KEY_ROWS: tuple[str, ...] = (
     "ch8.eq8_15.A",
-    "ch8.t8_1.B4.K_s",
+    "ch8.t8_2.D.w1",
     "ch8.t8_2.P.w26",
     "ch8.t8_3.gain_dB.w1",
     "ch8.eq8_17b.a",
