@@ -24,24 +24,24 @@ CLAIMS: tuple[Claim, ...] = (
         "displacement; an acceleration output would have zero gain at DC.",
     ),
     Claim(
-        "The control optimisation is Wiener's filter problem with phi_p = |PD|^2 and the noise spectrum of "
+        "The control optimisation is Wiener's filter problem with phi_p = |PD|² and the noise spectrum of "
         "Eq 8.12 (§8.1.2).",
         verdict="misprint",
         errata="errata-ch8-eq8-10-12-bracket",
-        why="Eqs 8.10 and 8.12 misplace the bracket of the lambda term; Eq 8.14 and Table 8.3 have it right.",
+        why="Eqs 8.10 and 8.12 misplace the bracket of the λ term; Eq 8.14 and Table 8.3 have it right.",
     ),
     Claim(
-        "The optimal closed loop is H = PP*DD*/(psi psi*) (Eq 8.13, Eq G8).",
+        "The optimal closed loop is H = PP*DD*/(ψψ*) (Eq 8.13, Eq G8).",
         verdict="misprint",
         errata="errata-ch8-t8-3-formulas",
         why="Its two forms disagree, and the first is Eq G8, the unrealisable two-sided filter; the realisable "
         "optimum takes the causal part.",
     ),
     Claim(
-        "The sea is the Pierson-Moskowitz spectrum with A = 4.894 and B = 3.1094/h_w^2 (Eq 8.15).",
+        "The sea is the Pierson–Moskowitz spectrum with A = 4.894 and B = 3.1094/h_w² (Eq 8.15).",
         rows=("ch8.eq8_15.A", "ch8.eq8_15.B"),
         errata="errata-ch8-eq8-15-convention",
-        why="A is 2 pi alpha g_n^2, the per-hertz constant; B is 0.2 % off the value that makes h_w the "
+        why="A is 2πα g_n², the per-hertz constant; B is 0.2 % off the value that makes h_w the "
         "significant height.",
     ),
     Claim(
@@ -52,10 +52,10 @@ CLAIMS: tuple[Claim, ...] = (
         "comes within 9 %; Beaufort 11 is off.",
     ),
     Claim(
-        "Table 8.2 gives |D(jw)| of the Beaufort-4 sea and |P(jw)| of Eq 7.9 (§8.1.4).",
+        "Table 8.2 gives |D(jω)| of the Beaufort-4 sea and |P(jω)| of Eq 7.9 (§8.1.4).",
         rows=TABLE_8_2_ROWS,
         errata="errata-ch8-table8-2-p",
-        why="|D| follows Eq 8.19 to about 1 %; |P| is a flat plate with zeta = 0.16, lighter than any damping "
+        why="|D| follows Eq 8.19 to about 1 %; |P| is a flat plate with ζ = 0.16, lighter than any damping "
         "the thesis prints.",
     ),
     Claim(
@@ -66,7 +66,7 @@ CLAIMS: tuple[Claim, ...] = (
         "on one time axis, and says so nowhere.",
     ),
     Claim(
-        "Table 8.3 computes |H|^2, phi_u and the controller gain in dB (§8.1.4).",
+        "Table 8.3 computes |H|², phi_u and the controller gain in dB (§8.1.4).",
         rows=TABLE_8_3_ROWS,
         errata="errata-ch8-t8-3-formulas",
         why="Each column follows its printed header, with slips in single cells and rounded working values.",
@@ -75,14 +75,14 @@ CLAIMS: tuple[Claim, ...] = (
         "A Bode plot of Table 8.3's dB column (Fig 8.2) gives the controller (§8.1.4).",
         verdict="not reproduced",
         errata="errata-ch8-fig8-2",
-        why="At lambda = 0 the column is 20 log10|D(jw)| identically: the Bode plot of the sea filter, the "
+        why="At λ = 0 the column is 20 log₁₀|D(jω)| identically: the Bode plot of the sea filter, the "
         "spectrum of u, not a controller.",
     ),
     Claim(
-        "From that plot, C(s) = K s^2/(s + 1.4)^4 (Eq 8.17b).",
+        "From that plot, C(s) = Ks²/(s + 1.4)⁴ (Eq 8.17b).",
         rows=("ch8.eq8_17b.a",),
         errata="errata-ch8-fig8-2",
-        why="A least-squares fit of the form to the printed column gives a = 1.3 +- 0.2 rad/s, but misses its peak "
+        why="A least-squares fit of the form to the printed column gives a = 1.3 ± 0.2 rad/s, but misses its peak "
         "by 14 dB.",
     ),
     Claim(
@@ -97,14 +97,14 @@ CLAIMS: tuple[Claim, ...] = (
         "With the actuator lag the responses are influenced, but adjusting k can improve them (Fig 8.6).",
         verdict="not reproduced",
         errata="errata-ch8-fig8-6",
-        why="With the lag 10/(s+10) the loop at K = 100 is unstable (gain margin 79.6); K = 35 is the best, "
+        why="With the lag 10/(s + 10) the loop at K = 100 is unstable (largest stable K 79.6); K = 35 is the best, "
         "leaving 30 % of the rms.",
     ),
     Claim(
         "The transducer noise is 0.001 mV (§8.1.4).",
         verdict="ambiguous",
         errata="errata-ch8-m-noise",
-        why="Table 8.3 uses it as the power |M|^2 = 0.001 in no unit of g; it sets the optimum's floor.",
+        why="Table 8.3 uses it as the power |M|² = 0.001 in no unit of g; it sets the optimum's floor.",
     ),
     Claim(
         "Design for a worst case and use that controller over a range of sea states (§8.1.4).",
