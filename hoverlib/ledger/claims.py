@@ -14,6 +14,7 @@ every row is shown and compared.
 from __future__ import annotations
 
 import html
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -119,6 +120,16 @@ def _css(status: str) -> str:
     return "".join(c if c.isalnum() else "-" for c in status.lower()).strip("-").replace("--", "-")
 
 
+def html_id(label: str) -> str:
+    """The HTML id Sphinx gives the MyST target ``(label)=``: docutils' ``make_id`` (lower case, ``-`` joins).
+
+    >>> html_id("errata-appG-g8")
+    'errata-appg-g8'
+    """
+    out = re.sub(r"[^a-z0-9]+", "-", " ".join(label.lower().split()))
+    return re.sub(r"^[-0-9]+|-+$", "", out)
+
+
 def _link(href: str, text: str, css: str) -> str:
     return f'<a class="{css}" href="{html.escape(href, quote=True)}">{html.escape(text)}</a>'
 
@@ -174,12 +185,12 @@ def claims_table(claims: Sequence[Claim], card: pd.DataFrame) -> ClaimsTable:
                 links.append(_link(href, label, f"verdict v-{_css(s)}"))
         else:
             text = str(c.verdict)
-            href = f"{ERRATA}#{c.errata}" if c.errata else f"#{c.section}"
+            href = f"{ERRATA}#{html_id(c.errata)}" if c.errata else f"#{html_id(str(c.section))}"
             links.append(_link(href, text, f"verdict v-{_css(text)}"))
         if c.rows and c.errata:
-            links.append(_link(f"{ERRATA}#{c.errata}", "errata", "see"))
+            links.append(_link(f"{ERRATA}#{html_id(c.errata)}", "errata", "see"))
         if c.rows and c.section:
-            links.append(_link(f"#{c.section}", "on this page", "see"))
+            links.append(_link(f"#{html_id(c.section)}", "on this page", "see"))
         records.append({"claim": " ".join(c.claim.split()), "verdict": text, "why": " ".join(c.why.split())})
         rows_html.append(
             f'<tr><td class="c-claim">{label_html(c.claim)}</td><td class="c-verdict">{"<br>".join(links)}</td>'

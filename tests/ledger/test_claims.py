@@ -40,6 +40,11 @@ def test_a_claim_without_rows_links_to_where_it_is_argued() -> None:
     assert 'href="#sec-x"' in html
 
 
+def test_a_label_links_to_the_id_sphinx_gives_it() -> None:
+    html = claims.claims_table([Claim("prose", verdict="misprint", errata="errata-appG-g8")], CARD)._repr_html_()
+    assert 'href="errata.html#errata-appg-g8"' in html
+
+
 def test_the_key_results_box_links_to_the_pages_scorecard_section() -> None:
     table = pd.DataFrame(
         {
