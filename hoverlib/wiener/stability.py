@@ -31,7 +31,9 @@ class Margins:
         -180 degrees).
     phase_margin : float
         Degrees of extra phase lag at the gain crossover, ``180 + arg L(j w_gc)``
-        (``inf`` when ``|L|`` never crosses 1).
+        (``inf`` when ``|L|`` never crosses 1), as python-control reports it: wrapped to
+        (-180, 180], so a crossover with a phase lead of 110 degrees reads -70 on a
+        stable loop. :attr:`lag_margin` is the lag the loop can take.
     stability_margin : float
         The least distance of the Nyquist curve from -1, ``min |1 + L(jw)|``.
     phase_crossover, gain_crossover : float
@@ -52,6 +54,31 @@ class Margins:
     def gain_margin_db(self) -> float:
         """The gain margin in decibels, ``20 log10(gain_margin)``."""
         return 20.0 * math.log10(self.gain_margin) if self.gain_margin > 0 else -math.inf
+
+    def _crossovers(self) -> list[tuple[float, float]]:
+        """``[(phase lag in degrees the loop takes there before reaching -1, frequency)]`` at each ``|L| = 1``."""
+        _, pms, _, _, wgcs, _ = control.stability_margins(self.loop_gain, returnall=True)
+        return [
+            (float(pm) % 360.0, float(w))
+            for pm, w in zip(np.atleast_1d(pms), np.atleast_1d(wgcs), strict=True)
+            if np.isfinite(pm) and np.isfinite(w) and w > 0
+        ]
+
+    @property
+    def lag_margin(self) -> float:
+        """Degrees of phase lag the loop takes at its worst gain crossover: ``(180 + arg L) mod 360``, the least.
+
+        Unlike :attr:`phase_margin` it is never wrapped below zero (a crossover with a lead
+        of 110 degrees can take 290 degrees of lag); ``inf`` when ``|L|`` never crosses 1.
+        """
+        lags = self._crossovers()
+        return min(p for p, _ in lags) if lags else math.inf
+
+    @property
+    def delay_margin(self) -> float:
+        """The least pure time delay (s) that uses up the lag margin at some gain crossover, ``min lag / w_c``."""
+        lags = self._crossovers()
+        return min(math.radians(p) / w for p, w in lags) if lags else math.inf
 
     def plot(self, axes=None, omega: object | None = None):
         """Bode plot of ``L(jw)`` (magnitude in dB, phase in degrees) with the margins marked; returns the two axes."""

@@ -470,3 +470,23 @@ BAD_INPUT = [
 def test_bad_input_names_the_problem(call, exc, match, tmp_path) -> None:  # noqa: ANN001
     with pytest.raises(exc, match=match):
         call(tmp_path)
+
+
+def test_lag_and_delay_margins_of_a_textbook_loop() -> None:
+    # L = 2 / (s (s + 1)): |L| = 1 at w^2 = (sqrt(17) - 1) / 2, phase -90 - atan(w): margin 38.67 degrees
+    m = wiener.margins(control.tf([2.0], [1.0, 1.0, 0.0]))
+    w = math.sqrt((math.sqrt(17.0) - 1.0) / 2.0)
+    pm = 90.0 - math.degrees(math.atan(w))
+    assert m.phase_margin == pytest.approx(pm, rel=1e-6)
+    assert m.lag_margin == pytest.approx(pm, rel=1e-6)
+    assert m.delay_margin == pytest.approx(math.radians(pm) / w, rel=1e-6)
+
+
+def test_a_crossover_with_phase_lead_has_a_positive_lag_margin() -> None:
+    # L = 2 s / (s + 1): |L| = 1 at w = 1/sqrt(3) with phase +60 degrees; the closed loop (3 s + 1)/(s + 1) is
+    # stable and takes 240 degrees of lag there, which python-control wraps to a phase margin of -120
+    m = wiener.margins(control.tf([2.0, 0.0], [1.0, 1.0]))
+    w = 1.0 / math.sqrt(3.0)
+    assert m.phase_margin == pytest.approx(-120.0, rel=1e-6)
+    assert m.lag_margin == pytest.approx(240.0, rel=1e-6)
+    assert m.delay_margin == pytest.approx(math.radians(240.0) / w, rel=1e-6)

@@ -98,21 +98,15 @@ class LoopMargins:
 def loop_margins(loop: wiener.Loop) -> LoopMargins:
     """The margins of a closed loop of Fig 8.1 (:func:`hoverlib.wiener.loop`, or a design's ``.loop``).
 
-    The gain and stability margins are :attr:`hoverlib.wiener.Loop.margins`; the phase and
-    delay margins are measured at every gain crossover that python-control's
-    ``stability_margins(..., returnall=True)`` finds, as the phase lag each can take.
+    The margins are :attr:`hoverlib.wiener.Loop.margins`, with its lag and delay margins
+    (:attr:`hoverlib.wiener.Margins.lag_margin`, :attr:`~hoverlib.wiener.Margins.delay_margin`)
+    as the phase and delay margins.
     """
     m = loop.margins
-    _, pms, _, _, wgcs, _ = control.stability_margins(m.loop_gain, returnall=True)
-    lags = [(float(pm) % 360.0, float(w)) for pm, w in zip(np.atleast_1d(pms), np.atleast_1d(wgcs), strict=True)
-            if np.isfinite(pm) and np.isfinite(w) and w > 0]  # fmt: skip
-    if lags:
-        pm, wgc = min(lags)
-        delay = min(math.radians(p) / w for p, w in lags)
-    else:
-        pm, wgc, delay = math.inf, math.nan, math.inf
-    return LoopMargins(stable=loop.stable, gain_margin=float(m.gain_margin), phase_margin=pm, gain_crossover=wgc,
-                       delay_margin=delay, stability_margin=float(m.stability_margin))  # fmt: skip
+    wgc = min(m._crossovers(), default=(math.inf, math.nan))[1]
+    return LoopMargins(stable=loop.stable, gain_margin=float(m.gain_margin), phase_margin=m.lag_margin,
+                       gain_crossover=wgc, delay_margin=m.delay_margin,
+                       stability_margin=float(m.stability_margin))  # fmt: skip
 
 
 # --------------------------------------------------------------------------- what holding g small asks of the craft
