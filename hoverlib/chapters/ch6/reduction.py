@@ -1,61 +1,20 @@
-"""Chapter 6, system performance: the inner-loop height loss, the 40 % and the 22.4 %, and their ledger rows.
-
-* §6.1.1 (Fig 6.2, Eqs 6.1-6.2): with the cushion-pressure loop alone the blade
-  angle moves from 12° to 7° at the equilibrium cushion pressure, and the craft
-  settles lower by ``h_L = h_E - h_B``. Rebuilt from ``P_c = f(alpha, h)``, the
-  Table 5.1 interpolant :class:`hoverlib.craft.static.PcMap` (read-only use): for each
-  equilibrium height ``h_E``, ``P_ce = f(12°, h_E)`` and ``h_B`` solves
-  ``f(7°, h_B) = P_ce``. The thesis prints no ``h_E`` or ``h_L``, so the rows are
-  *rebuilt only*, at three heights.
-* §6.1.2 (Figs 6.3-6.4): "up to 40 % rms" attenuation of the heave acceleration over
-  the 10 ft waves. The open loop is Eq 7.11 (:func:`hoverlib.craft.heave.wave_acceleration`);
-  the closed loop is read three ways (the loops of Fig 7.10 fitted to Eq 7.12 that Chapter 7
-  draws in Fig 7.12, :mod:`hoverlib.craft.heave.nearest_loop`): the acceleration loop nearest
-  Eq 7.12, the loop that puts Eq 7.12's pair exactly (its real pole then far from 10), and
-  Eq 7.12's own poles with the series-lag numerator the Chapter 7 surrogate uses. The arm speed is not
-  printed, so the reduction is a curve over speed (:func:`hoverlib.craft.heave.rms_reduction`).
-  Fig 6.3's traces are simulated from the same models (:func:`wave_responses`, drawn by
-  :meth:`WaveRuns.plot`): no noise, no surrogate identification, the printed models driven by the run.
-* both Froude readings of the arm speed (:mod:`hoverlib.craft.arm_speed`): an assumed
-  full-scale 30-35 kn in earth gravity (22-26 ft/s, where the surrogates' 25 ft/s lies) and
-  in the arm's field from the hover balance (about 3 g, 39-45 ft/s); the reduction and the
-  height-loss ratio at each (:func:`scaling_table`, :func:`reduction_in_field`).
-* §6.1.3 (Eqs 6.3-6.5): the aerodynamic drag ``D_aero = W C_DC (S_F/A_e) K`` with
-  ``K = (rho g / 2) Fr^2 / (P_c / L)``, and what the measured 22.4 % reduction implies.
-
-Every input a reader may change (``alpha_open_deg``, ``alpha_closed_deg``,
-``arm_speed_ft_s``, ``arm_speed_min_ft_s``, ``arm_speed_max_ft_s``, ``n_waves``,
-``wavelength_ft``, ``lag_pole_rad_s``, ``c_rise_over_c_drop``, ``drag_reduction_pct``: the
-parameters of ``ch06_system_performance`` in ``data/parameters.csv``) is a field of
-:class:`Inputs`, which the functions that depend on it take as their first argument;
-results are cached on it.
-"""
+"""§6.1.2 (Figs 6.3-6.4): the "up to 40 % rms" reduction of the heave acceleration, at both Froude scalings."""
 
 from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import ClassVar
 
 import control
 import numpy as np
 import pandas as pd
 
 from hoverlib import lti
-from hoverlib.craft import arm_speed, heave, static
-from hoverlib.ledger import Chapter, report
-from hoverlib.ledger.claims import Claim
-from hoverlib.thesis import constants, data
-from hoverlib.thesis.parameters import Inputs as PageInputs
+from hoverlib.chapters.ch6.inputs import LEDGER, Inputs
+from hoverlib.craft import arm_speed, heave
+from hoverlib.ledger import report
 
 __all__ = [
-    "Inputs",
-    "LEDGER",
-    "compare",
-    "pc_map",
-    "HeightLossCurve",
-    "height_loss_curve",
-    "h_loss_mm",
     "READINGS",
     "closed_loop_reading",
     "open_loop",
@@ -73,131 +32,7 @@ __all__ = [
     "wave_responses",
     "WaveRuns",
     "wave_runs",
-    "aero_drag",
-    "pc_ratio_for_drag_reduction",
-    "drag_reduction_at_equilibrium",
-    "CLAIMS",
-    "KEY_ROWS",
-    "SECTION_ROWS",
 ]
-
-
-@dataclass(frozen=True)
-class Inputs(PageInputs):
-    """The Chapter 6 page's inputs (``data/parameters.csv``, notebook ``ch06_system_performance``)."""
-
-    NOTEBOOK: ClassVar[str] = "ch06_system_performance"
-    lag_pole_rad_s: float
-    c_rise_over_c_drop: float
-    arm_speed_ft_s: float
-    wavelength_ft: float
-    alpha_open_deg: float
-    alpha_closed_deg: float
-    arm_speed_min_ft_s: float
-    arm_speed_max_ft_s: float
-    n_waves: int
-    drag_reduction_pct: float
-
-
-LEDGER = Chapter("ch6", Inputs)
-compare = LEDGER.compare
-
-
-# --------------------------------------------------------------------------- §6.1.1: h_L = h_E - h_B
-
-
-@functools.cache  # printed data: depends on no parameter
-def pc_map() -> static.PcMap:
-    """``P_c = f(alpha, h_n)``, Eq 6.1: the piecewise-linear interpolant of Table 5.1."""
-    return static.PcMap(data.load_table_5_1())
-
-
-@dataclass(frozen=True)
-class HeightLossCurve:
-    """Eq 6.2 over the equilibrium height: ``h_E`` (cm), ``P_ce`` (kPa), ``h_B`` (cm), ``h_L`` (mm).
-
-    ``h_E_min``: the lowest ``h_E`` for which the ``alpha_closed`` curve of Table 5.1 still
-    reaches ``P_ce`` (below it ``h_B`` lies under the table's lowest height, -4 cm).
-    """
-
-    table: pd.DataFrame
-    alpha_open: float
-    alpha_closed: float
-    h_E_min: float
-
-    def plot_map(self, ax=None):
-        """Fig 6.2: ``P_c`` against ``h_n`` at both blade angles from Table 5.1, with the points A, E, B.
-
-        A to E with the inner loop open (``alpha_open``), E to B with it closed
-        (``alpha_closed``, at the equilibrium cushion pressure). No title: the page's
-        caption names the figure.
-        """
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(figsize=(7, 4.5))
-        m = pc_map()
-        h = np.linspace(m.h_n[0], m.h_n[-1], 221)
-        ax.plot(h, m(np.full_like(h, self.alpha_open), h), "-", color="C0", label=f"α = {self.alpha_open:g}° (open)")
-        ax.plot(h, m(np.full_like(h, self.alpha_closed), h), "--", color="C3",
-                label=f"α = {self.alpha_closed:g}° (inner loop closed)")  # fmt: skip
-        t = data.load_table_5_1()
-        for a, mk in ((5, "v"), (10, "o"), (15, "^")):
-            g = t[t.alpha_deg == a]
-            ax.plot(g.h_n_cm, g.P_c_kPa, mk, color="0.5", mfc="none", ms=5, label=f"Table 5.1, α = {a}°")
-        r = self.table.iloc[int(np.argmin(np.abs(self.table["h_E_cm"] - 4.0)))]
-        h_a = r.h_E_cm + 1.0
-        pts = {"A": (h_a, float(m(self.alpha_open, h_a))), "E": (r.h_E_cm, r.P_ce_kPa), "B": (r.h_B_cm, r.P_ce_kPa)}
-        for name, (x, y) in pts.items():
-            ax.plot(x, y, "ks", ms=6)
-            ax.annotate(name, (x, y), textcoords="offset points", xytext=(6, 6))
-        ax.annotate("", xy=pts["B"], xytext=pts["E"], arrowprops={"arrowstyle": "->", "color": "k"})
-        ax.set(xlabel="nominal height $h_n$ (cm)", ylabel="cushion pressure $P_c$ (kPa)")
-        ax.legend(fontsize=7)
-        return ax
-
-    def plot_loss(self, ax=None):
-        """The height loss ``h_L = h_E - h_B`` of Eq 6.2 against the equilibrium height (shaded: undefined)."""
-        import matplotlib.pyplot as plt
-
-        if ax is None:
-            _, ax = plt.subplots(figsize=(7, 4.5))
-        m = pc_map()
-        ax.plot(self.table["h_E_cm"], self.table["h_L_mm"], "o-", color="C0", ms=3)
-        ax.axvspan(m.h_n[0], self.h_E_min, color="0.9", label=f"h_B below the table (h_E < {self.h_E_min:.2g} cm)")
-        ax.set(xlabel="equilibrium height $h_E$ (cm)", ylabel="height loss $h_L = h_E - h_B$ (mm)",
-               xlim=(m.h_n[0], m.h_n[-1]), ylim=(0, None))  # fmt: skip
-        ax.legend(fontsize=8)
-        return ax
-
-
-@functools.cache
-def height_loss_curve(inputs: Inputs) -> HeightLossCurve:
-    """``h_L`` of Eq 6.2 for ``h_E`` on a 0.25 cm grid over Table 5.1's heights, where it is defined."""
-    m = pc_map()
-    a_open, a_closed = inputs.alpha_open_deg, inputs.alpha_closed_deg
-    rows, undefined = [], []
-    for h_e in np.arange(m.h_n[0], m.h_n[-1] + 1e-9, 0.25):
-        p_ce = float(m(a_open, h_e))
-        try:
-            h_b = m.height_for(a_closed, p_ce)
-        except ValueError:
-            undefined.append(h_e)
-            continue
-        rows.append({"h_E_cm": h_e, "P_ce_kPa": p_ce, "h_B_cm": h_b, "h_L_mm": 10.0 * (h_e - h_b)})
-    h_min = max(undefined) + 0.25 if undefined else float(m.h_n[0])
-    return HeightLossCurve(pd.DataFrame(rows), a_open, a_closed, h_min)
-
-
-def h_loss_mm(inputs: Inputs, h_e_cm: float) -> float:
-    """``h_L`` (mm) of Eq 6.2 at the equilibrium height ``h_e_cm``."""
-    m = pc_map()
-    p_ce = float(m(inputs.alpha_open_deg, h_e_cm))
-    return 10.0 * (h_e_cm - m.height_for(inputs.alpha_closed_deg, p_ce))
-
-
-for _h in (2, 4, 6):
-    LEDGER.register(f"ch6.eq6_2.h_L.hE+{_h}", lambda inputs, _h=_h: h_loss_mm(inputs, float(_h)))
 
 
 # --------------------------------------------------------------------------- §6.1.2: the 40 %
@@ -544,122 +379,3 @@ LEDGER.register("ch6.fig6_4.band40_high.nearest", lambda inputs: reduction_curve
 LEDGER.register("ch6.fig6_4.band40_low.series", lambda inputs: reduction_curves(inputs).band("series")[0])
 for _name in ("nearest", "pair"):
     LEDGER.register(f"ch6.fig6_4.reduction_field.{_name}", lambda inputs, n=_name: reduction_in_field(inputs, n))
-
-
-# --------------------------------------------------------------------------- §6.1.3: drag, Eqs 6.3-6.5
-
-
-def aero_drag(
-    weight_n: float, c_dc: float, s_f_m2: float, a_e_m2: float, froude: float, p_c_pa: float, length_m: float,
-    *, rho: float | None = None, g: float | None = None,
-) -> float:  # fmt: skip
-    """Aerodynamic profile drag, Eqs 6.4-6.5: ``D_aero = W C_DC (S_F / A_e) K``, ``K = (rho g/2) Fr^2 / (P_c/L)``.
-
-    SI units (N, m^2, Pa, m); ``rho`` and ``g`` default to ``data/constants.csv``
-    (not stated in the thesis). ``K`` is dimensionless: with ``Fr = V / sqrt(g L)`` it is
-    ``rho V^2 / (2 P_c)``, the dynamic pressure over the cushion pressure.
-    """
-    rho = constants.get("rho_air_kg_m3") if rho is None else rho
-    g = constants.get("g_m_s2") if g is None else g
-    vals = {"weight_n": weight_n, "c_dc": c_dc, "s_f_m2": s_f_m2, "a_e_m2": a_e_m2, "froude": froude,
-            "p_c_pa": p_c_pa, "length_m": length_m, "rho": rho, "g": g}  # fmt: skip
-    bad = [k for k, x in vals.items() if not (np.isfinite(x) and x > 0)]
-    if bad:
-        raise ValueError(f"Eqs 6.4-6.5 need positive finite inputs; bad: {', '.join(f'{k}={vals[k]!r}' for k in bad)}")
-    k = 0.5 * rho * g * froude**2 / (p_c_pa / length_m)
-    return weight_n * c_dc * (s_f_m2 / a_e_m2) * k
-
-
-def pc_ratio_for_drag_reduction(reduction_pct: float) -> float:
-    """``P_c(on) / P_c(off)`` that gives ``reduction_pct`` of D_aero at fixed W and Fr: ``1 / (1 - r)``.
-
-    Reading (a) of Eqs 6.4-6.5: the weight held fixed and ``P_c`` free, so ``D_aero`` is
-    proportional to ``1 / P_c``. The page's reduction is the ``drag_reduction_pct`` input
-    (22.4 %, §6.1.3).
-    """
-    r = reduction_pct
-    if not (np.isfinite(r) and 0 <= r < 100):
-        raise ValueError(f"reduction must be in [0, 100) %, got {r!r}")
-    base = dict(c_dc=1.0, s_f_m2=1.0, a_e_m2=1.0, froude=1.0, length_m=1.0, weight_n=1.0)
-    d_off = aero_drag(p_c_pa=1.0, **base)
-    # D_aero(P_c) = d_off / P_c: solve d_off / x = (1 - r) d_off
-    return float(d_off / ((1 - r / 100.0) * d_off))
-
-
-def drag_reduction_at_equilibrium(pc_ratio: float) -> float:
-    """D_aero reduction (%) when ``P_c`` changes by ``pc_ratio`` with the weight carried: ``W = P_c A_e``.
-
-    Reading (b): in the steady state the cushion carries the craft (§5.1.4), so ``W`` and
-    ``P_c`` change together and ``D_aero = C_DC S_F rho V^2 / 2`` at constant Fr, whatever
-    ``P_c`` is: the reduction is zero. The page's ratio is that of reading (a),
-    :func:`pc_ratio_for_drag_reduction`.
-    """
-    ratio = pc_ratio
-    a_e, length, fr = constants.get("cushion_area_m2"), constants.get("cushion_length_m"), 1.0
-    p_off = 1000.0
-    d = [aero_drag(p * a_e, 1.0, 1.0, a_e, fr, p, length) for p in (p_off, ratio * p_off)]
-    return float(100.0 * (1.0 - d[1] / d[0]))
-
-
-LEDGER.register("ch6.eq6_5.pc_ratio", lambda inputs: pc_ratio_for_drag_reduction(inputs.drag_reduction_pct))
-LEDGER.register(
-    "ch6.eq6_4.drag_reduction",
-    lambda inputs: drag_reduction_at_equilibrium(pc_ratio_for_drag_reduction(inputs.drag_reduction_pct)),
-)
-
-
-# --------------------------------------------------------------------------- the page's claims and key results
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        "with the cushion-pressure loop alone the blade angle moves from 12 to 7 degrees and the craft settles "
-        "lower, h_L = h_E - h_B, because P_c = f(alpha, h) (§6.1.1, Eqs 6.1-6.2, Fig 6.2)",
-        rows=("ch6.eq6_2.h_L.hE+2", "ch6.eq6_2.h_L.hE+4", "ch6.eq6_2.h_L.hE+6"),
-        why="Table 5.1 gives a loss of 2.5-25 mm at the same pressure, the order of the hover gap; the thesis "
-        "prints neither h_E nor h_L",
-        section="ch6-inner-loop",
-    ),
-    Claim(
-        "with the acceleration loop the heave acceleration over the 10 ft waves falls by up to 40 % rms "
-        "(§6.1.2, Figs 6.3-6.4)",
-        rows=("ch6.fig6_4.reduction.nearest", "ch6.fig6_4.reduction.pair", "ch6.fig6_4.reduction.series",
-              "ch6.fig6_4.reduction_field.nearest", "ch6.fig6_4.reduction_field.pair"),  # fmt: skip
-        why="the arm speed is not printed: the loops of Fig 7.10 give 40-50 % at the 39-45 ft/s of the arm's "
-        "field, -11 to 7 % at the earth-gravity 22-26 ft/s; only the series reading, no loop, gives 40 % there",
-        errata="errata-ch6-forty-percent",
-    ),
-    Claim(
-        "the mean level of heave height dropped with the control on, possibly through a non-linear damping "
-        "(§6.1.2)",
-        verdict="rebuilt only",
-        why="the damping of Eqs 7.6-7.8 deepens the loss where the loops hardly attenuate (below 33-35 ft/s) and "
-        "reduces it where they reach 40 %: no speed gives both with a loop",
-        section="ch6-mean-height",
-    ),
-    Claim(
-        "D_aero depends on P_c, so at a constant Froude number the drag with the control on and off can be "
-        "compared; the control cuts the drag by 22.4 % (§6.1.3, Eqs 6.4-6.5, Fig 6.6)",
-        rows=("ch6.eq6_5.pc_ratio", "ch6.eq6_4.drag_reduction"),
-        why="with the cushion carrying the craft (W = P_c A_e), D_aero is the profile drag and does not depend "
-        "on P_c: Eqs 6.4-6.5 explain none of the 22.4 %",
-        errata="errata-ch6-drag",
-    ),
-)
-
-#: the rows of the page's "Key results" box
-KEY_ROWS: tuple[str, ...] = (
-    "ch6.eq6_2.h_L.hE+4",
-    "ch6.fig6_4.reduction.nearest",
-    "ch6.fig6_4.reduction.series",
-    "ch6.fig6_4.reduction_field.nearest",
-    "ch6.fig6_4.band40_low.nearest",
-    "ch6.eq6_4.drag_reduction",
-)
-
-#: the few rows each section of the page compares
-SECTION_ROWS: dict[str, tuple[str, ...]] = {
-    "h_L": ("ch6.eq6_2.h_L.hE+2", "ch6.eq6_2.h_L.hE+4", "ch6.eq6_2.h_L.hE+6"),
-    "forty": ("ch6.fig6_4.reduction.nearest", "ch6.fig6_4.reduction.pair", "ch6.fig6_4.reduction.series",
-              "ch6.fig6_4.max.nearest", "ch6.fig6_4.band40_low.nearest", "ch6.fig6_4.band40_high.nearest"),
-    "drag": ("ch6.eq6_5.pc_ratio", "ch6.eq6_4.drag_reduction"),
-}  # fmt: skip
