@@ -327,11 +327,11 @@ def _judged_cells(cr: dict, printed: str, extra_digits: int) -> tuple[str, str, 
     if cr["tol_kind"] == "rel":
         tol_abs = tol * abs(thesis) if thesis != 0 else tol
         q_err = min(quantum(100 * tol), 10.0) if tol > 0 else 0.1
-        err = f"{fmt_quantum(100 * cr['error'], q_err)} %"
+        err = f"{_error_text(100 * cr['error'], q_err)} %"
         tol_s = f"{100 * tol:g} %"
     else:
         tol_abs = tol
-        err = fmt_quantum(cr["error"], quantum(tol)) if tol > 0 else fmt_sig(cr["error"], 2)
+        err = _error_text(cr["error"], quantum(tol)) if tol > 0 else fmt_sig(cr["error"], 2)
         tol_s = f"{tol:g}"
     if not math.isfinite(rebuilt):
         return "—", "—", tol_s
@@ -346,6 +346,14 @@ def _judged_cells(cr: dict, printed: str, extra_digits: int) -> tuple[str, str, 
                 shown += f" ± {fmt_sig(tol_abs, 2)}"
             return shown, err, tol_s
     return by_figures, err, tol_s
+
+
+def _error_text(error: float, q: float) -> str:
+    """An error to the resolution ``q``; one that rounds to zero but is not zero reads ``< q/2`` (never "0")."""
+    text = fmt_quantum(error, q)
+    if text == "0" and math.isfinite(error) and error != 0:
+        return f"< {q / 2:g}"
+    return text
 
 
 def _printed_quantum(value: float, printed: str) -> float:
