@@ -44,7 +44,7 @@ def test_the_page_has_its_own_design_inputs() -> None:
 
 def test_the_page_rows_are_registered() -> None:
     assert set(ch9.LEDGER.registered_ids()) == set(ch9.LEDGER.ids())
-    assert len(ch9.LEDGER.ids()) == 42
+    assert len(ch9.LEDGER.ids()) == 47
 
 
 # --------------------------------------------------------------------------- Eq 9.3, the scaling
@@ -204,6 +204,75 @@ def test_the_optimum_keeps_the_craft_level() -> None:
     assert (r["u / h_w, Wiener"] > 0.9).all()
 
 
+# --------------------------------------------------------------------------- the optimum with the actuation lag
+
+
+def test_the_froude_scaled_lag_is_the_thesis_controller_columns() -> None:
+    """The thesis-controller column of D_i carries Eq 7.12's lag at the pole the lag module puts in the loop."""
+    pole = ch9.lag_pole(INPUTS, "Froude-scaled")
+    thesis = ride.scale_frequency(ch9.closed_loop(), ch9.scaling(INPUTS).frequency)
+    assert np.min(np.abs(control.poles(thesis) + pole)) < 1e-9 * pole
+    assert ch9.lag_pole(INPUTS, "unscaled") == 10.0
+    heavier = INPUTS.replace(cushion_pressure_op_kpa=3.0)  # a stronger field: a slower full-scale lag
+    assert ch9.lag_pole(heavier, "Froude-scaled") < pole
+
+
+def test_lagged_loop_by_an_independent_route() -> None:
+    """Stability, gain margin and D_i of the lagged Beaufort-4 optimum from control.feedback, not wiener.loop."""
+    lagged = ch9.lagged_design(INPUTS, "Wiener", 4)
+    d = ch9.ride_design(INPUTS, "Wiener", 4)
+    lag = control.tf([lagged.pole], [1.0, lagged.pole])
+    L = d.C * lag * d.plant
+    gm = lagged.margins.gain_margin
+    assert 1.5 < gm < 3.0
+    for k, stable in ((0.99 * gm, True), (1.01 * gm, False), (0.5, True)):
+        assert bool(np.all(control.poles(control.feedback(k * L, 1)).real < 0)) is stable
+    f = ch9.sea_frequency_grid(INPUTS)
+    h = np.asarray(d.plant(2j * np.pi * f)) / (1 + np.asarray(L(2j * np.pi * f)))
+    g = (2 * np.pi * f) ** 2 * np.abs(h) * ch9.cushion_average(f)
+    di = ride.ride_discomfort_index(f, g, ch9.sea_psd_hz(f, 1.1), f_low=0.1)
+    assert ch9.LEDGER.rebuild("ch9.eq9_3.lag.D_i.b4.wiener") == pytest.approx(di, rel=1e-6)
+    assert ch9.LEDGER.rebuild("ch9.eq9_3.lag.gain_margin.b4.wiener") == pytest.approx(gm)
+
+
+def test_the_lag_reverses_the_ranking() -> None:
+    """With Eq 7.12's own lag the optimum rides worse than no control; with a 10 rad/s lag it keeps its lead."""
+    di = ch9.di_table(INPUTS)
+    slow = ch9.LEDGER.rebuild("ch9.eq9_3.lag.D_i.b4.wiener")
+    fast = ch9.LEDGER.rebuild("ch9.eq9_3.lag.D_i.b4.wiener_fast")
+    assert slow > di.loc[4, "no control (Eq 7.11)"] > di.loc[4, "thesis controller (Eq 7.12)"]
+    assert di.loc[4, "Wiener optimum"] < fast < di.loc[4, "thesis controller (Eq 7.12)"]
+    stable = [ch9.lagged_design(INPUTS, "Wiener", b).stable for b in range(4, 12)]
+    assert stable == [True] * 4 + [False] * 4
+    assert ch9.LEDGER.rebuild("ch9.eq9_3.lag.unstable_count") == 4
+    t = ch9.lag_di_table(INPUTS)
+    assert (t.iloc[4:, 2] == "unstable").all()
+    m = ch9.lag_margins_table(INPUTS)
+    assert list(m["stable"]) == [True, True, True]
+    assert m["stability margin"].iloc[1] < m["stability margin"].iloc[2] < m["stability margin"].iloc[0]
+    # the lag filters the measurement noise, but it still outweighs the sea
+    noise = ch9.LEDGER.rebuild("ch9.eq9_3.lag.noise.b4.wiener")
+    assert 5 * slow < noise < ch9.LEDGER.rebuild("ch9.eq9_3.noise.b4.wiener")
+
+
+def test_the_lagged_optimum_still_cuts_motion_sickness() -> None:
+    msi = ch9.iso1997_msi_table(INPUTS)
+    lagged = msi.iloc[:, 3]
+    assert (lagged < 0.5 * msi["thesis controller (Eq 7.12)"]).all()
+    assert (msi["Wiener optimum"] <= lagged * (1 + 1e-9)).all()
+
+
+def test_the_allowed_exposures_name_their_levels() -> None:
+    assert ch9.levels_used(0.3) == "16 min (unverified), 25 min (unverified)"
+    assert ch9.levels_used(1.0) == "1 h (RAE TR 76011, to two figures)"
+    assert ch9.levels_used(1 / 60) == "1 min (RAE TR 76011)"
+    assert ch9.levels_used(math.inf) == "24 h (unverified)"
+    t = ch9.exposure_table(INPUTS)
+    assert t.loc[("model scale", ch9.CASES[1]), "rests on levels"].startswith("1 h (RAE TR 76011")
+    lv = ch9.levels_table()
+    assert (lv["checked by"] == "unverified").sum() == 7
+
+
 def test_chain_example_equals_eq_9_3() -> None:
     ex = ch9.chain_example(INPUTS)
     np.testing.assert_allclose(ex["rms of φ_q (m/s²)"], ex["D_i, Eq 9.3 (m/s²)"], rtol=1e-9)
@@ -342,6 +411,16 @@ BAD_INPUT = [
         "rebuild.ch9.noise_index.not_a_design",
         lambda p: ch9.noise_index(ch9.Inputs.build(), "d"),
         r"design must be a RideDesign",
+    ),
+    Case(
+        "rebuild.ch9.lag_pole.reading",
+        lambda p: ch9.lag_pole(ch9.Inputs.build(), "half"),
+        r"reading must be one of \('Froude-scaled', 'unscaled'\)",
+    ),
+    Case(
+        "rebuild.ch9.lagged_design.method",
+        lambda p: ch9.lagged_design(ch9.Inputs.build(), "PID", 4),
+        r"method must be one of",
     ),
     Case(
         "rebuild.ch9.FanCurves.pc_which",

@@ -10,6 +10,7 @@ ledger rows ``ch9.fig9_1.exposure.model.*``).
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,6 +19,7 @@ import pandas as pd
 from hoverlib import lti, ride
 from hoverlib.chapters.ch9.common import CASES, LEDGER, Inputs, model, scaling
 from hoverlib.craft import heave
+from hoverlib.ledger.report import fmt_sig
 from hoverlib.thesis import constants
 
 __all__ = [
@@ -26,6 +28,9 @@ __all__ = [
     "Fig91",
     "fig_9_1",
     "allowable_exposures",
+    "levels_used",
+    "levels_table",
+    "exposure_table",
 ]
 
 
@@ -144,9 +149,57 @@ def fig_9_1(inputs: Inputs) -> Fig91:
     return Fig91(model_s, full_s, sc, inputs.exposure_h)
 
 
+def _check_word(public_check: str) -> str:
+    """``"unverified"``, or the document that states a level (its first words), from ``public_check``."""
+    if public_check.strip() == "unverified":
+        return "unverified"
+    doc = "RAE TR 76011" if "RAE TR 76011" in public_check else public_check.split(":")[0]
+    return f"{doc}, to two figures" if "two figures" in public_check else doc
+
+
+def levels_table() -> pd.DataFrame:
+    """The nine tabulated 1974 levels (4-8 Hz, m/s^2 rms) by exposure, with the document that checks each.
+
+    Column "checked by": the document whose text states the level, or "unverified"
+    (``public_check`` of ``data/iso2631_1974_fdp_levels.csv``; the searches are in ``data/README.md``).
+    """
+    levels = ride.load_iso2631_1974_levels()
+    return pd.DataFrame({
+        "exposure": levels["exposure"],
+        "level, 4-8 Hz (m/s²)": [f"{x:g}" for x in levels["a_flat_m_s2"]],
+        "checked by": [_check_word(c) for c in levels["public_check"]],
+    }).set_index("exposure")  # fmt: skip
+
+
+def levels_used(hours: float) -> str:
+    """The tabulated 1974 levels an allowed exposure of ``hours`` rests on, with what checks each.
+
+    The exposure is interpolated log-log between the two tabulated exposure times
+    around it (:func:`hoverlib.ride.allowable_exposure_1974`); an exposure beyond the
+    table rests on its end. Each level is named with its ``public_check``: the
+    document that states it, or "unverified" (``data/README.md``).
+    """
+    levels = ride.load_iso2631_1974_levels().sort_values("exposure_h")
+    t = levels["exposure_h"].to_numpy()
+    if not np.isfinite(hours) or hours >= t[-1]:
+        idx = [len(t) - 1]
+    elif hours <= t[0]:
+        idx = [0]
+    else:
+        j = int(np.searchsorted(t, hours))
+        idx = [j] if np.isclose(t[j], hours) else [j - 1, j]
+    return ", ".join(
+        f"{levels['exposure'].iloc[i]} ({_check_word(levels['public_check'].iloc[i])})" for i in idx
+    )
+
+
 @functools.cache
 def allowable_exposures(inputs: Inputs) -> pd.DataFrame:
-    """Allowed exposure under the 1974 FDP boundary, off and on, for both views (bands below 1 Hz listed, not used)."""
+    """Allowed exposure under the 1974 FDP boundary, off and on, for both views (bands below 1 Hz listed, not used).
+
+    The column "rests on levels" names the tabulated levels each exposure is
+    interpolated from, with the document that checks each (:func:`levels_used`).
+    """
     fig = fig_9_1(inputs)
     rows = []
     for view, spectra in (("model scale", fig.model), ("full scale", fig.full)):
@@ -158,12 +211,20 @@ def allowable_exposures(inputs: Inputs) -> pd.DataFrame:
                 "view": view,
                 "case": case,
                 "allowed exposure (FDP)": str(res),
+                "rests on levels": levels_used(math.inf if res.above_range else res.hours),
                 "hours": res.hours,
                 "limiting band (Hz)": res.limiting_f_hz,
                 "mean square below 1 Hz (not assessed)": f"{100 * share:.0f} %",
                 "_result": res,
             })
     return pd.DataFrame(rows)
+
+
+def exposure_table(inputs: Inputs) -> pd.DataFrame:
+    """:func:`allowable_exposures` for the page: by view and case, the limiting band to two figures (Hz)."""
+    t = allowable_exposures(inputs).drop(columns=["_result", "hours"]).set_index(["view", "case"])
+    t["limiting band (Hz)"] = [fmt_sig(x, 2) for x in t["limiting band (Hz)"]]
+    return t
 
 
 def _exposure(inputs: Inputs, view: str, case: str) -> float:

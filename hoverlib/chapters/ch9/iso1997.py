@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from hoverlib import lti, ride
+from hoverlib.chapters.ch9.actuation_lag import LAG_READINGS, lag_pole, lagged_design
 from hoverlib.chapters.ch9.common import (
     CASES,
     Inputs,
@@ -25,10 +26,12 @@ from hoverlib.chapters.ch9.common import (
     transmissibility,
 )
 from hoverlib.chapters.ch9.iso1974 import wave_run
-from hoverlib.chapters.ch9.ride_index import design_cases
+from hoverlib.chapters.ch9.ride_index import DESIGNS, design_cases
+from hoverlib.ledger.report import fmt_sig
 
 __all__ = [
     "iso1997_sea_table",
+    "iso1997_msi_table",
     "iso1997_run_table",
 ]
 
@@ -64,6 +67,34 @@ def iso1997_sea_table(inputs: Inputs) -> pd.DataFrame:
                 "comfort (Annex C)": " / ".join(ride.comfort_reactions(aw)),
             })
     return pd.DataFrame(rows).set_index(["Beaufort", "design"])
+
+
+@functools.cache
+def iso1997_msi_table(inputs: Inputs) -> pd.DataFrame:
+    """Motion sickness incidence (%, ISO 2631-1:1997 Annex D) over ``exposure_h``, per Beaufort number and design.
+
+    The columns of :func:`iso1997_sea_table` for no control, the thesis's controller and
+    each sea's own Wiener optimum, beside the design sea's (parameter ``beaufort``)
+    Wiener optimum with the Froude-scaled actuation lag of Eq 7.12 in its loop
+    (:func:`hoverlib.chapters.ch9.actuation_lag.lagged_design`); the sea-driven response only.
+    """
+    sea = iso1997_sea_table(inputs)["MSI (%)"].unstack("design")
+    out = sea[list(DESIGNS[:3])].copy()
+    lagged = lagged_design(inputs, "Wiener", inputs.beaufort, LAG_READINGS[0])
+    label = f"Wiener, Beaufort-{inputs.beaufort} design, lag {fmt_sig(lag_pole(inputs, LAG_READINGS[0]), 2)} rad/s"
+    f = sea_frequency_grid(inputs)
+    dur = inputs.exposure_h * 3600.0
+    col = []
+    for _, r in beaufort_rows().iterrows():
+        if not lagged.stable:
+            col.append(np.nan)
+            continue
+        psd = transmissibility(inputs, lagged.heave, f) ** 2 * sea_psd_hz(f, r.wave_height_m)
+        awf = ride.weighted_rms(f, psd, "motion sickness")
+        col.append(ride.motion_sickness_incidence(ride.msdv_stationary(awf, dur)))
+    out[label] = col
+    out.columns.name = None
+    return out
 
 
 @functools.cache

@@ -153,22 +153,22 @@ def draw_design_loop(ax=None, part: str = "b"):  # noqa: ANN001, ANN201 (matplot
     ax.set_xlim(0, 10)
     ax.set_ylim(0, 6)
     ax.axis("off")
-    check = ("absolute standard\nISO 2631 / D_i, Eq 9.3" if part == "b"
-             else "Output-to-Input target\nfor φ_q (no level set)")  # fmt: skip
-    c = Canvas(ax, fontsize=8, lw=1.2, pad=0.05, box_size=(1.9, 1.1))
+    check = ("absolute\nstandard:\nISO 2631 or\nD_i, Eq 9.3" if part == "b"
+             else "Output-to-\nInput target\nfor φ_q\n(no level set)")  # fmt: skip
+    c = Canvas(ax, fontsize=9, lw=1.2, pad=0.05, box_size=(2.1, 1.9))
     # box centres: the lower-left corners of the drawing plus half the box
-    c.box(1.15, 4.75, "sea spectrum\nS(ω), Eq 8.15", name="sea")
-    c.box(3.75, 4.75, "craft + controller\nG = G₁G₂…Gₙ, Eq 9.2", name="craft")
-    c.box(6.35, 4.75, "response spectrum\nφ_q = |G|²S, Eq 9.1", name="resp")
-    c.box(8.85, 4.75, check, name="iso")
-    c.box(5.05, 1.55, "modify control law\nor craft", name="mod", dashed=True)
+    c.box(1.15, 4.4, "sea\nspectrum\nS(ω)\nEq 8.15", name="sea")
+    c.box(3.75, 4.4, "craft and\ncontroller\nG = G₁…Gₙ\nEq 9.2", name="craft")
+    c.box(6.35, 4.4, "response\nspectrum\nφ_q = |G|²S\nEq 9.1", name="resp")
+    c.box(8.85, 4.4, check, name="iso")
+    c.box(6.0, 1.0, "modify control law\nor craft", w=3.0, h=1.3, name="mod", dashed=True)
     for a, b in (("sea", "craft"), ("craft", "resp"), ("resp", "iso")):
         c.path(c.point(a, "r"), c.point(b, "l"))
-    c.path((8.85, 4.2), c.point("mod", "r"))
-    c.text(8.2, 2.6, "not met" if part == "b" else "target not met", ha="left")
-    c.path(c.point("mod", "l"), (3.75, 4.2))
-    c.text(9.0, 5.55, "met: design done" if part == "b" else "target met")
-    c.path((8.85, 5.3), (8.85, 5.45))
+    c.path((8.85, 3.45), (8.85, 1.0), c.point("mod", "r"))
+    c.text(8.95, 2.3, "not met", ha="left")
+    c.path(c.point("mod", "l"), (3.75, 1.0), (3.75, 3.45))
+    c.text(8.85, 5.85, "met: design done" if part == "b" else "target met")
+    c.path((8.85, 5.35), (8.85, 5.6))
     return ax
 
 
