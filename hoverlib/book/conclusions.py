@@ -17,6 +17,15 @@ added (the page is re-executed with the scorecard):
 * :func:`uncovered` names the ledger rows no conclusion claims (a test keeps it
   empty, so a chapter that lands must say which conclusion its rows bear on).
 
+The page pattern's two opening tables come from here too: :data:`CLAIMS` (the
+thesis's conclusions, each with the rows of any chapter that judge it) make
+:func:`claims`, read from the whole book's checked card
+(:func:`hoverlib.book.replication.check_all`), and :data:`KEY_ROWS` the
+"Key results" box (:func:`key_results`). :func:`chapter_verdicts` gives the
+book's verdict on each chapter and appendix with its rows' counts, and
+:func:`ledger_sentence` the ledger's totals (:func:`hoverlib.book.replication.summary`,
+:func:`~hoverlib.book.replication.slips`).
+
 No ledger row of its own.
 """
 
@@ -31,6 +40,9 @@ import pandas as pd
 
 from hoverlib import ledger
 from hoverlib.book import replication
+from hoverlib.ledger import claims as ledger_claims
+from hoverlib.ledger.claims import Claim
+from hoverlib.ledger.report import format_card
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
@@ -48,6 +60,14 @@ __all__ = [
     "reading",
     "summary",
     "uncovered",
+    "CLAIMS",
+    "KEY_ROWS",
+    "claims",
+    "key_results",
+    "CHAPTER_VERDICTS",
+    "chapter_verdicts",
+    "ledger_sentence",
+    "by_chapter",
 ]
 
 
@@ -134,14 +154,16 @@ CONCLUSIONS = (
         "encouraging.",
         ("ch08_future_design", "appG_wiener"),
         ("ch8.", "appG."),
-        "The controller the thesis reads off its Bode plot, C(s) = K s^2/(s + a)^4 with a = {ch8.eq8_17b.a} rad/s "
-        "refitted (thesis: 1.4), brings the rms heave acceleration to {ch8.fig8_5.g_ratio} of the open loop at "
-        "K = 100 without the actuator lag. With the lag 10/(s + 10) of Eq 7.12 the loop is unstable above "
+        "The design's output g is the heave displacement per unit wave height (the plant has unit gain at rest), "
+        "not the acceleration. The controller the thesis reads off its Bode plot, C(s) = K s^2/(s + a)^4 with "
+        "a = {ch8.eq8_17b.a} rad/s refitted (thesis: 1.4), brings the rms of g to {ch8.fig8_5.g_ratio} of the open "
+        "loop at K = 100 without the actuator lag. With the lag 10/(s + 10) of Eq 7.12 the loop is unstable above "
         "K = {ch8.fig8_6.K_max}, so the K = 100 of Fig 8.6 is unstable; the best K then gives "
-        "{ch8.fig8_6.ratio_opt}. The exact, realisable Wiener optimum gives {ch8.wiener.g_ratio_lam}: the technique "
-        "is as encouraging as the thesis says, the printed design less so. Appendix G's solution G8 is the two-sided "
-        "filter, which violates its own realisability condition G5; most misprints here are intermediate entries "
-        "of Tables 8.1-8.3.",
+        "{ch8.fig8_6.ratio_opt}. The exact, realisable Wiener optimum gives {ch8.wiener.g_ratio_lam}, but it too "
+        "leaves the lag out, and it puts the model-scale plant and the full-scale sea on one time axis. Appendix G's "
+        "solution G8 is the two-sided filter, which violates its own realisability condition G5 (on Chapter 8's "
+        "problem its error is {appG.g8.ch8.two_sided} against the realisable {appG.g8.ch8.realisable}); most "
+        "misprints here are intermediate entries of Tables 8.1-8.3.",
     ),
     Conclusion(
         "ride",
@@ -151,11 +173,15 @@ CONCLUSIONS = (
         ("ch9.",),
         "The thesis prints no ride number; these are the book's, under the assumptions of Chapter 9. At Beaufort 4 "
         "the ride discomfort index (Eq 9.3 corrected) is {ch9.eq9_3.D_i.b4.off} m/s^2 for the uncontrolled craft, "
-        "{ch9.eq9_3.D_i.b4.on} m/s^2 with the thesis's controller and {ch9.eq9_3.D_i.b4.wiener} m/s^2 with the exact "
-        "Wiener optimum. At model scale over the 10 ft waves the ISO 2631 (1974) fatigue-decreased-proficiency "
-        "boundary allows {ch9.fig9_1.exposure.model.off} h of exposure with the control off and "
-        "{ch9.fig9_1.exposure.model.on} h with it on. The chapter's one checkable number, the blade-section "
-        "Reynolds number, is a misprint ({ch9.s9_2_1.reynolds} for the printed 10^6).",
+        "{ch9.eq9_3.D_i.b4.on} m/s^2 with the thesis's controller (which carries the actuation lag of Eq 7.12) and "
+        "{ch9.eq9_3.D_i.b4.wiener} m/s^2 with the exact Wiener optimum, which has no actuator. With the same lag in "
+        "its loop the optimum's index is {ch9.eq9_3.lag.D_i.b4.wiener} m/s^2, worse than no control, and "
+        "{ch9.eq9_3.lag.unstable_count:g} of its eight sea-state designs go unstable; its own measurement noise "
+        "adds {ch9.eq9_3.lag.noise.b4.wiener} m/s^2 more. At model scale over the 10 ft waves the ISO 2631 (1974) "
+        "fatigue-decreased-proficiency boundary allows {ch9.fig9_1.exposure.model.off} h of exposure with the "
+        "control off and {ch9.fig9_1.exposure.model.on} h with it on (on levels mostly unverified). The chapter's "
+        "one checkable number, the blade-section Reynolds number, is a misprint ({ch9.s9_2_1.reynolds} for the "
+        "printed 10^6).",
     ),
     Conclusion(
         "scope",
@@ -350,3 +376,218 @@ def flagged_summary(inputs: Inputs, max_ids: int = 3) -> MarkdownText:
         statuses = ", ".join(sorted(set(g["status"])))
         lines.append(f"| {key} | {entry} | {statuses} | {shown} |")
     return MarkdownText("\n".join(lines))
+
+
+# --------------------------------------------------------------------------- the page pattern: claims, key results
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "Tests on the whirling arm show that the active-fan system substantially reduces the heave acceleration "
+        "over waves (§10.0; 'up to 40 % rms', §6.1.2)",
+        rows=(
+            "ch6.fig6_4.reduction.series",
+            "ch6.fig6_4.reduction.nearest",
+            "ch6.fig6_4.reduction.pair",
+            "ch7.fig7_12.accel_lag.zeta",
+        ),
+        errata="errata-ch6-forty-percent",
+        why="The records are lost; on the thesis's models only Eq 7.12 read as a series lag gives the 40 %, and no "
+        "gain of the loop of Fig 7.10 reaches Eq 7.12's damping",
+    ),
+    Claim(
+        "... with a simultaneous reduction in craft drag (§10.0; 22.4 %, §6.1.3)",
+        rows=("ch6.eq6_4.drag_reduction",),
+        errata="errata-ch6-drag",
+        why="Eqs 6.4-6.5 explain none of the 22.4 % once the cushion carries the craft",
+    ),
+    Claim(
+        "The results are not optimum, and even greater reductions in heave acceleration are possible (§10.0)",
+        rows=("ch8.fig8_6.K_max", "ch9.eq9_3.D_i.b4.wiener", "ch9.eq9_3.lag.D_i.b4.wiener"),
+        why="The printed K = 100 is unstable with the actuator lag; Chapter 8's optimum improves the ride index only "
+        "with an actuator faster than Eq 7.12's, which makes it worse than no control",
+    ),
+    Claim(
+        "Parameter identification of the sub-systems gave a full mathematical model of the controlled craft (§10.0)",
+        rows=(
+            "ch7.eq7_12.lag_pole",
+            "ch7.eq7_12.quad_const",
+            "ch7.eq7_2.zero_real",
+            "ch7.eq7_10.fig7_7a.pole_real",
+            "ch7.eq7_11.zeta",
+        ),
+        errata="errata-ch7-undetermined",
+        why="Surrogate experiments show the printed models identifiable from the experiments described, never that "
+        "they fit the lost records; fast factors and the 1000 rad/s pole are not determined",
+    ),
+    Claim(
+        "(§2.2.1, §7.1.1) Physical models of the inner loop are inadequate: the lumped model too fast, the "
+        "transmission-line lags under-estimated",
+        rows=("ch7.fig7_4.tau_ratio_appA", "appB.time_lag.simple_ratio", "appA.beta_el_required"),
+        errata="errata-appA-ten-times",
+        why="Too fast by 16 (rigid walls), not 10; Appendix B's models are lead networks with no lag; a compliant "
+        "fabric wall closes the gap, as the thesis suspects",
+    ),
+    Claim(
+        "(§2.3.1, §7.1.3) The compressibility pole is far out and of no significant effect; the flat plate is "
+        "adequate over the 10 ft waves",
+        rows=("ch2.froude.C_B_error_exponent", "ch7.eq7_10.fig7_7b.pole_real", "appF.V_c.measured_area"),
+        errata="errata-eq-7-10-pole-1000",
+        why="The pole lies far out, but the experiment cannot say where; §2.3.1's exponent is the scaling law's, "
+        "not the error's",
+    ),
+    Claim(
+        "Wiener optimal filtering gives encouraging results in the computer simulation (§10.0)",
+        rows=("ch8.fig8_5.g_ratio", "ch8.wiener.g_ratio_lam", "appG.g8.ch8.two_sided"),
+        errata="errata-ch8-time-axis",
+        why="The exact optimum of Chapter 8's problem does better than the printed design, but the problem "
+        "minimises the heave displacement, leaves out the actuator lag and mixes two time axes; G8 is two-sided",
+    ),
+    Claim(
+        "The technique can be taken further, to ride quality and passenger comfort (§10.0)",
+        rows=(
+            "ch9.eq9_3.D_i.b4.off",
+            "ch9.eq9_3.D_i.b4.on",
+            "ch9.eq9_3.lag.D_i.b4.wiener",
+            "ch9.eq9_3.lag.noise.b4.wiener",
+            "ch9.s9_2_1.reynolds",
+        ),
+        why="No ride number is printed; in the book's rebuild the thesis's controller lowers the ride index by a "
+        "fifth, and Chapter 8's optimum, with its lag and noise, raises it",
+    ),
+    Claim(
+        "The research covers the longitudinal motion only; a full-scale system needs six degrees of freedom (pitch "
+        "above all) and perhaps a compartmentalised cushion with synchronised fans (§10.0)",
+        rows=("ch7.fig7_13.misfit_ratio", "ch9.scaling.f_heave_full"),
+        why="A recommendation: the pitching transient over the 3.3 ft waves is the thesis's only evidence outside "
+        "heave, and no evidence bears on the compartments",
+    ),
+)
+"""The conclusions of §10.0 in the thesis's order (with the §2/§7 modelling conclusions), and the rows judging each."""
+
+KEY_ROWS: tuple[str, ...] = (
+    "ch6.fig6_4.reduction.series",
+    "ch7.fig7_12.accel_lag.zeta",
+    "ch6.eq6_4.drag_reduction",
+    "ch7.fig7_4.tau_ratio_appA",
+    "ch8.fig8_6.K_max",
+    "ch8.wiener.g_ratio_lam",
+    "ch9.eq9_3.lag.D_i.b4.wiener",
+)
+"""The book's headline rows, from the chapters whose conclusions they decide (the "Key results" box)."""
+
+
+@functools.cache
+def _card() -> pd.DataFrame:
+    card, failures = replication.check_all()
+    if failures:
+        raise ValueError(f"the ledger does not pass: {failures[:3]}")
+    return card
+
+
+def claims(inputs: Inputs) -> ledger_claims.ClaimsTable:
+    """The claims-and-verdicts table of Chapter 10 (:data:`CLAIMS`), verdicts read from the whole book's card.
+
+    ``inputs`` is the page's (the claims do not depend on ``count_surrogate_rows``:
+    a surrogate row's verdict is *recovered (surrogate)* or *not identifiable*, never
+    *reproduced*).
+    """
+    return ledger_claims.claims_table(CLAIMS, _card())
+
+
+def key_results(inputs: Inputs) -> ledger_claims.KeyResults:
+    """The "Key results" box of Chapter 10: :data:`KEY_ROWS` from several chapters, and a link to the Scorecard.
+
+    :func:`hoverlib.ledger.claims.key_results`, whose link names a chapter's section of
+    the Scorecard; Chapter 10 has no rows of its own, so the box links to the whole
+    Scorecard and counts every row.
+    """
+    card = _card()
+    table = format_card(card.set_index("id", drop=False).loc[list(KEY_ROWS)].reset_index(drop=True))
+    box = ledger_claims.key_results(table, "10", len(card))
+    box.hoverlib_html = box.hoverlib_html.replace(
+        f'href="{ledger_claims.scorecard_section("10")}"', f'href="{ledger_claims.SCORECARD}"'
+    ).replace("ledger rows of Chapter 10 on the Scorecard", "ledger rows of the book on the Scorecard")
+    return box
+
+
+# --------------------------------------------------------------------------- the book's verdict per chapter
+
+CHAPTER_VERDICTS: tuple[tuple[str, str, str], ...] = (
+    ("1", "ch01_introduction", "States the aims; no number to check. Each aim is judged where it is rebuilt."),
+    ("2", "ch02_control_philosophy", "The block structure holds with the identified blocks; §2.3.1's error of "
+     "an unscaled atmosphere goes as the length scale to the power {ch2.froude.C_B_error_exponent:+g}, not -2."),
+    ("3", "ch03_parameter_identification", "A method without numbers: rebuilt as hoverlib.ident, it recovers "
+     "Eq 7.1 from a surrogate record; two misprints in its equations."),
+    ("4", "ch04_model_and_rigs", "The dimensions and unit pairs check, with three misprints."),
+    ("5", "ch05_static_measurements", "Table 5.1 agrees with Eq 5.1 cell by cell but for one misprinted flow; "
+     "the effective area is ambiguous."),
+    ("6", "ch06_system_performance", "The height loss follows from Table 5.1; the 40 % and 22.4 % rest on lost "
+     "records, and the thesis's models give the 40 % only with Eq 7.12 read as a series lag "
+     "({ch6.fig6_4.reduction.series} %), the drag reduction not at all."),
+    ("7", "ch07_dynamic_analysis", "The printed models are identifiable from the experiments described "
+     "(surrogate), their fast factors not; no gain of Fig 7.12's loop reaches Eq 7.12 (damping "
+     "{ch7.fig7_12.accel_lag.zeta} at the nearest point)."),
+    ("8", "ch08_future_design", "Tables 8.1-8.3 follow their headers, with misprints; Fig 8.2 is the control "
+     "signal's Bode plot, not a controller; the design minimises displacement, mixes two time axes and leaves out "
+     "the actuator lag, with which K = 100 is unstable (limit {ch8.fig8_6.K_max})."),
+    ("9", "ch09_system_synthesis", "On the thesis's models the control improves the ride at model scale; Eq 9.3 "
+     "is misprinted, Table 9.2 has no limits; with Eq 7.12's lag Chapter 8's optimum rides worse than no control."),
+    ("A", "appA_lumped_parameter", "Evaluable only with stated assumptions: with rigid walls "
+     "{ch7.fig7_4.tau_ratio_appA} times too fast, not 10."),
+    ("B", "appB_transmission_line", "Table A's derived entries follow from its inputs (kilogram-force units), "
+     "with four misprints; its models have no lag, as the thesis says."),
+    ("C", "appC_heave_motion", "The derivation holds step by step; the identified 26 rad/s is not the static "
+     "stiffness's {appC.static_wn} rad/s, which the thesis does not relate."),
+    ("D", "appD_time_domain", "The transformations are right (misprints in the equations); the realisation's form "
+     "decides the numerics. No numbers to check."),
+    ("E", "appE_powell", "Step 3's test lacks the square of Powell's; no numbers to check."),
+    ("F", "appF_modified_heave", "Eq 7.10 maps onto a cushion volume of {appF.V_c.measured_area} m^3, cushion "
+     "plus plenum and loop, through a pole the experiment cannot fix."),
+    ("G", "appG_wiener", "G1-G7 hold; G8 is the two-sided filter, not the realisable one."),
+)
+"""Per chapter or appendix: its ledger ``chapter``, its page, the book's verdict in a line (with placeholders)."""
+
+#: the status groups the verdict table counts: checks that hold, rows that qualify or contradict, the book's own
+_HOLD = ("reproduced", "recovered (surrogate)", "explained (working precision)", "restated input")
+
+
+def chapter_verdicts(inputs: Inputs) -> MarkdownText:
+    """The book's verdict on each chapter and appendix (:data:`CHAPTER_VERDICTS`), with its rows' counts.
+
+    Columns: the page, the verdict (placeholders filled with rebuilt values), and the
+    chapter's ledger rows that hold (reproduced, recovered, explained, restated), that
+    qualify or contradict (:data:`FLAGGING`) and the rest (rebuilt only, too coarse).
+    """
+    led = ledger.load_ledger()
+    if not inputs.count_surrogate_rows:
+        led = led[led["evidence"] != "surrogate"]
+    lines = ["| chapter | the book's verdict | hold | flagged | other |", "|---|---|---|---|---|"]
+    for chapter, page, text in CHAPTER_VERDICTS:
+        st = led.loc[led["chapter"].astype(str) == chapter, "status"]
+        hold, flag = int(st.isin(_HOLD).sum()), int(st.isin(FLAGGING).sum())
+        counts = (hold, flag, len(st) - hold - flag) if len(st) else ("—", "—", "—")
+        verdict = _PLACEHOLDER.sub(lambda m: _value_text(m.group(1), m.group(2) or ""), text)
+        lines.append(f"| {{doc}}`{page}` | {verdict} | {counts[0]} | {counts[1]} | {counts[2]} |")
+    return MarkdownText("\n".join(lines))
+
+
+def ledger_sentence() -> MarkdownText:
+    """The ledger's totals in a sentence: rows by status (:func:`replication.summary`) and the slips (:func:`slips`)."""
+    total = replication.summary().loc["all"]
+    n_slips, n_misprint = replication.slips()
+    parts = [f"{int(total[s])} *{s}*" for s in ledger.STATUSES if int(total[s])]
+    return MarkdownText(
+        f"The ledger holds {int(total['all'])} rows: " + ", ".join(parts) + f". Its {n_misprint} *misprint* rows are "
+        f"{n_slips} independent slips of the thesis (a row that follows from another's slip is counted once)."
+    )
+
+
+def by_chapter(rows: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The ledger's rows by chapter (the book's order, then "all") and status (the vocabulary's order, then "all")."""
+    led = ledger.load_ledger() if rows is None else rows
+    chapters = sorted(led["chapter"].astype(str).unique(),
+                      key=lambda c: (not c.isdigit(), int(c) if c.isdigit() else 0, c))  # fmt: skip
+    xt = pd.crosstab(pd.Categorical(led["chapter"].astype(str), chapters, ordered=True), led["status"],
+                     margins=True, margins_name="all")  # fmt: skip
+    cols = [c for c in ledger.STATUSES if c in xt.columns] + ["all"]
+    return xt[cols].rename_axis(index="chapter", columns="status")
