@@ -68,6 +68,7 @@ __all__ = [
     "chapter_verdicts",
     "ledger_sentence",
     "by_chapter",
+    "by_chapter_groups",
 ]
 
 
@@ -423,7 +424,7 @@ CLAIMS: tuple[Claim, ...] = (
         "(§2.2.1, §7.1.1) Physical models of the inner loop are inadequate: the lumped model too fast, the "
         "transmission-line lags under-estimated",
         rows=("ch7.fig7_4.tau_ratio_appA", "appB.time_lag.simple_ratio", "appA.beta_el_required"),
-        errata="errata-appA-ten-times",
+        errata="errata-fig-7-4-ten-times",
         why="Too fast by 16 (rigid walls), not 10; Appendix B's models are lead networks with no lag; a compliant "
         "fabric wall closes the gap, as the thesis suspects",
     ),
@@ -487,9 +488,7 @@ def _card() -> pd.DataFrame:
 def claims(inputs: Inputs) -> ledger_claims.ClaimsTable:
     """The claims-and-verdicts table of Chapter 10 (:data:`CLAIMS`), verdicts read from the whole book's card.
 
-    ``inputs`` is the page's (the claims do not depend on ``count_surrogate_rows``:
-    a surrogate row's verdict is *recovered (surrogate)* or *not identifiable*, never
-    *reproduced*).
+    It does not depend on ``count_surrogate_rows``: a surrogate row's verdict is never *reproduced*.
     """
     return ledger_claims.claims_table(CLAIMS, _card())
 
@@ -497,9 +496,8 @@ def claims(inputs: Inputs) -> ledger_claims.ClaimsTable:
 def key_results(inputs: Inputs) -> ledger_claims.KeyResults:
     """The "Key results" box of Chapter 10: :data:`KEY_ROWS` from several chapters, and a link to the Scorecard.
 
-    :func:`hoverlib.ledger.claims.key_results`, whose link names a chapter's section of
-    the Scorecard; Chapter 10 has no rows of its own, so the box links to the whole
-    Scorecard and counts every row.
+    :func:`hoverlib.ledger.claims.key_results`; Chapter 10 has no rows of its own, so the
+    box links to the whole Scorecard (not a chapter's section) and counts every row.
     """
     card = _card()
     table = format_card(card.set_index("id", drop=False).loc[list(KEY_ROWS)].reset_index(drop=True))
@@ -547,16 +545,15 @@ CHAPTER_VERDICTS: tuple[tuple[str, str, str], ...] = (
 )
 """Per chapter or appendix: its ledger ``chapter``, its page, the book's verdict in a line (with placeholders)."""
 
-#: the status groups the verdict table counts: checks that hold, rows that qualify or contradict, the book's own
+#: the statuses of checks that hold (the verdict table's "hold"; "flagged" is FLAGGING)
 _HOLD = ("reproduced", "recovered (surrogate)", "explained (working precision)", "restated input")
 
 
 def chapter_verdicts(inputs: Inputs) -> MarkdownText:
     """The book's verdict on each chapter and appendix (:data:`CHAPTER_VERDICTS`), with its rows' counts.
 
-    Columns: the page, the verdict (placeholders filled with rebuilt values), and the
-    chapter's ledger rows that hold (reproduced, recovered, explained, restated), that
-    qualify or contradict (:data:`FLAGGING`) and the rest (rebuilt only, too coarse).
+    The chapter's ledger rows that hold (reproduced, recovered, explained, restated), that are
+    flagged (:data:`FLAGGING`) and the rest (rebuilt only, too coarse); placeholders filled.
     """
     led = ledger.load_ledger()
     if not inputs.count_surrogate_rows:
@@ -591,3 +588,16 @@ def by_chapter(rows: pd.DataFrame | None = None) -> pd.DataFrame:
                      margins=True, margins_name="all")  # fmt: skip
     cols = [c for c in ledger.STATUSES if c in xt.columns] + ["all"]
     return xt[cols].rename_axis(index="chapter", columns="status")
+
+
+#: the column groups of :func:`by_chapter_groups`: checks that hold (and too coarse), then the rest and the total
+_GROUPS = (
+    ("reproduced", "recovered (surrogate)", "explained (working precision)", "restated input", "too coarse to check"),
+    ("not identifiable", "misprint", "ambiguous", "not reproduced", "rebuilt only", "all"),
+)
+
+
+def by_chapter_groups(rows: pd.DataFrame | None = None) -> list[pd.DataFrame]:
+    """:func:`by_chapter` in two tables of columns that fit the text column (the chapters repeated in each)."""
+    xt = by_chapter(rows)
+    return [xt[[c for c in group if c in xt.columns]] for group in _GROUPS]

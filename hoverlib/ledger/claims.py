@@ -174,12 +174,12 @@ def claims_table(claims: Sequence[Claim], card: pd.DataFrame) -> ClaimsTable:
                 links.append(_link(href, label, f"verdict v-{_css(s)}"))
         else:
             text = str(c.verdict)
-            href = f"{ERRATA}#{c.errata}" if c.errata else f"#{c.section}"
+            href = f"{ERRATA}#{c.errata.lower()}" if c.errata else f"#{c.section.lower()}"  # Sphinx ids are lower case
             links.append(_link(href, text, f"verdict v-{_css(text)}"))
         if c.rows and c.errata:
-            links.append(_link(f"{ERRATA}#{c.errata}", "errata", "see"))
+            links.append(_link(f"{ERRATA}#{c.errata.lower()}", "errata", "see"))
         if c.rows and c.section:
-            links.append(_link(f"#{c.section}", "on this page", "see"))
+            links.append(_link(f"#{c.section.lower()}", "on this page", "see"))
         records.append({"claim": " ".join(c.claim.split()), "verdict": text, "why": " ".join(c.why.split())})
         rows_html.append(
             f'<tr><td class="c-claim">{label_html(c.claim)}</td><td class="c-verdict">{"<br>".join(links)}</td>'

@@ -96,3 +96,10 @@ def test_the_design_readings_call_g_the_displacement() -> None:
     text = ch10.reading("wiener")
     assert "heave displacement" in text and "rms heave acceleration to" not in text
     assert "lag" in ch10.reading("ride")
+
+
+def test_the_two_count_tables_hold_every_status_once() -> None:
+    a, b = ch10.by_chapter_groups()
+    xt = ch10.by_chapter()
+    assert sorted([*a.columns, *b.columns]) == sorted(xt.columns)
+    assert list(a.index) == list(b.index) == list(xt.index)

@@ -84,5 +84,5 @@ def test_the_claims_table_of_a_page_argued_in_prose() -> None:
     t = appG.claims(INPUTS)
     assert len(t) == len(appG.CLAIMS)
     assert list(t["verdict"]).count("misprint") == 3
-    assert 'href="errata.html#errata-appG-g8"' in t._repr_html_()
+    assert 'href="errata.html#errata-appg-g8"' in t._repr_html_()  # the id Sphinx gives the label
     assert set(appG.KEY_ROWS) <= set(appG.LEDGER.ids())
