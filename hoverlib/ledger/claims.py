@@ -205,11 +205,14 @@ def scorecard_section(chapter: str) -> str:
 class KeyResults(pd.DataFrame):
     """A page's key results (:func:`key_results`): the formatted rows, shown in a box that links to the Scorecard."""
 
-    _metadata = ["hoverlib_html"]
+    _metadata = ["hoverlib_html", "hoverlib_text"]
 
     @property
     def _constructor(self):
         return pd.DataFrame
+
+    def __repr__(self) -> str:
+        return getattr(self, "hoverlib_text", None) or pd.DataFrame(self).__repr__()
 
     def _repr_html_(self) -> str:
         return self.hoverlib_html
@@ -220,12 +223,21 @@ def key_results(table: pd.DataFrame, chapter: str, n_rows: int, *, title: str = 
 
     ``chapter`` names the Scorecard's section (``"7"``, ``"A"``) and ``n_rows`` is
     how many rows the page has there, so the link says how much more it holds.
+    A chapter with no rows (``n_rows`` 0: it prints no number to check) gets a
+    box that says so, with no link.
     """
     if not isinstance(n_rows, int) or n_rows < len(table):
         raise ValueError(f"key_results: the page has at least the {len(table)} rows shown, got n_rows={n_rows!r}")
     name = f"Chapter {chapter}" if str(chapter).isdigit() else f"Appendix {chapter}"
     href = scorecard_section(chapter)
     out = KeyResults(table)
+    if n_rows == 0:  # a chapter that prints no number to check: say so, link nowhere
+        out.hoverlib_text = f"{name} prints no number a ledger row could check; its claims are judged on this page."
+        out.hoverlib_html = (
+            f'<div class="admonition hoverlib-key-results"><p class="admonition-title">{html.escape(title)}</p>'
+            f"<p>{html.escape(out.hoverlib_text)}</p></div>"
+        )
+        return out
     out.hoverlib_html = (
         f'<div class="admonition hoverlib-key-results"><p class="admonition-title">{html.escape(title)}</p>'
         + card_html(table, anchors=False)

@@ -242,7 +242,9 @@ class Chapter:
 
     def key_results(self, ids: Iterable[str], inputs: Any = None, *, extra_digits: int = 1) -> KeyResults:
         """The page's "Key results" box (:func:`~.claims.key_results`): rows ``ids`` and a link to the rest."""
-        return key_results(self.compare(ids, inputs, extra_digits=extra_digits), self.chapter, len(self.ids()))
+        ids = list(ids)
+        table = self.compare(ids, inputs, extra_digits=extra_digits) if ids else pd.DataFrame()
+        return key_results(table, self.chapter, len(self.ids()))
 
 
 def chapter(prefix: str) -> Chapter:
