@@ -237,7 +237,7 @@ class Chapter:
         foreign = [r for r in ids if not r.startswith(self.prefix + ".")]
         if foreign:
             raise KeyError(f"not rows of page {self.prefix!r}: {foreign}")
-        card, _ = self.card(ids, inputs)
+        card = self.card(ids, inputs)[0] if ids else pd.DataFrame(columns=["id", "status"])  # prose verdicts only
         return claims_table(claims, card)
 
     def key_results(self, ids: Iterable[str], inputs: Any = None, *, extra_digits: int = 1) -> KeyResults:
