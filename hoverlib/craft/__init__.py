@@ -11,6 +11,9 @@
     Appendices A and B: the fan-loop-cushion air path;
 :mod:`hoverlib.craft.control_system`
     Chapter 2: the heave control system as python-control interconnections;
+:mod:`hoverlib.craft.scaling`
+    §2.3.1, §4.1.2: what Froude scaling in the arm's field leaves wrong (the
+    cushion's adiabatic stiffness, the skirt fabric's strain);
 :mod:`hoverlib.craft.sea`
     Chapter 8: the Pierson-Moskowitz spectrum (Eq 8.15) and the sea filters (Eqs 8.17a-8.19);
 :mod:`hoverlib.craft.surrogate`
