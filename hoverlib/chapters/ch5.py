@@ -5,7 +5,9 @@ The page, the ledger test, the scorecard and a what-if run
 change (C_D, C_DO, the air density, the cushion length and width: the
 parameters of ``ch05_static_measurements`` in ``data/parameters.csv``) is a field
 of :class:`Inputs`, which each function takes as its first argument; results are
-cached on it.
+cached on it. The page's claims and key results are :data:`CLAIMS` and
+:data:`KEY_ROWS`; :func:`heave_stiffness` reads the static heave stiffness off the
+lift of Table 5.1 (§5.1.6).
 """
 
 from __future__ import annotations
@@ -18,8 +20,9 @@ from typing import ClassVar
 import numpy as np
 import pandas as pd
 
-from hoverlib.craft import static
+from hoverlib.craft import static, static_stiffness
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
@@ -331,3 +334,108 @@ def effective_area_variation(max_height_cm: int = AE_VARIATION_MAX_HEIGHT_CM) ->
 
 
 LEDGER.register("ch5.s5_1_4.A_e_variation", lambda inputs: effective_area_variation()[0])
+
+
+#: The nominal heights (cm) over which the static heave stiffness is fitted: the five about the height where
+#: the 12 deg craft's lift equals its weight in the arm's field of about 3 g (2.1 kN near h_n = +1.7 cm; the
+#: lift there spans 1.2-2.6 kN, P_c 0.9-2.4 kPa). A choice of this book; 0 to +5 cm or +1 to +4 cm moves the
+#: frequency by under 1 rad/s.
+STIFFNESS_HEIGHTS_CM = (0, 4)
+
+
+@functools.cache
+def heave_stiffness(inputs: Inputs, coordinate: str = "h_n_cm") -> static_stiffness.HeaveStiffness:
+    """§5.1.6: ``-dL/dh`` at the 12 deg mean blade angle of §6.1.2, against the hull height or the hover gap.
+
+    ``coordinate="h_n_cm"``: the nominal (hull) height, the stiffness the hull's
+    heave rides on; ``"h_cm"``: the Eq 5.3 hover gap, Fig 5.8b's abscissa. The
+    mass is the 69.4 kg total (§4.1.1); the heights :data:`STIFFNESS_HEIGHTS_CM`.
+    """
+    tab = table() if coordinate == "h_n_cm" else hover_gaps(inputs)
+    return static_stiffness.heave_stiffness(
+        tab, constants.get("blade_angle_mean_deg"), constants.get("mass_total_kg"), STIFFNESS_HEIGHTS_CM, coordinate
+    )
+
+
+LEDGER.register("ch5.s5_1_6.wn_hull", lambda inputs: heave_stiffness(inputs, "h_n_cm").natural_frequency)
+LEDGER.register("ch5.s5_1_6.wn_gap", lambda inputs: heave_stiffness(inputs, "h_cm").natural_frequency)
+
+
+def stiffness_table(inputs: Inputs) -> pd.DataFrame:
+    """The two readings of the static heave stiffness at 12 deg: stiffness and ``sqrt(k/m)``, with standard errors."""
+    rows = {}
+    for coord, label in (("h_n_cm", "lift against hull height h_n (Fig 5.8a)"),
+                         ("h_cm", "lift against hover gap h (Fig 5.8b)")):  # fmt: skip
+        k = heave_stiffness(inputs, coord)
+        rows[label] = {"k (kN/m)": f"{k.stiffness_n_m / 1e3:.0f} ± {k.stderr_n_m / 1e3:.0f}",
+                       "sqrt(k/m) (rad/s)": f"{k.natural_frequency:.0f} ± {k.frequency_stderr:.0f}"}  # fmt: skip
+    out = pd.DataFrame(rows).T
+    out.index.name = f"12°, h_n {STIFFNESS_HEIGHTS_CM[0]:+d} to {STIFFNESS_HEIGHTS_CM[1]:+d} cm, m = 69.4 kg"
+    return out
+
+
+#: Every printed flow rate of Table 5.1, as ledger ids.
+FLOW_IDS = tuple(cell_id(h, a) for h, a in zip(table()["h_n_cm"], table()["alpha_deg"], strict=True))
+
+#: The chapter's claims (the page's claims-and-verdicts table): verdicts from the rows, or argued in the errata.
+CLAIMS = (
+    Claim(
+        "§5.1.2: the flow rates of Table 5.1 follow from the loop-to-cushion pressure drop by Eq 5.1 with C_D = 0.5",
+        rows=FLOW_IDS,
+        errata="errata-t5-1-q-h5-a20",
+        why="one common factor C_D A_o sqrt(2/rho) (A_o = 240 cm^2, fitted) gives every printed Q within the rounding "
+        "of its pressures but two; a check of the thesis's arithmetic, not of Eq 5.1 as physics",
+    ),
+    Claim(
+        "Eq 5.1: Q = C_D A_o [2 (P_L - P_c)]^1/2",
+        verdict="misprint",
+        errata="errata-ch5-eq5-1-density",
+        why="the density is missing: only Q = C_D A_o [2 (P_L - P_c)/rho]^1/2 is a flow rate, the form of Eq 5.3 "
+        "and Appendix C",
+    ),
+    Claim(
+        "§5.1.4: lift against cushion pressure is a straight line whose slope is the effective area A_e",
+        rows=("ch5.A_e.pooled",),
+        errata="errata-ch5-effective-area",
+        why="the line holds (slope 1.161 ± 0.016 m^2, the five blade angles alike), but it is 12 % above the "
+        "measured cushion area 1.039 m^2 that the thesis also calls A_e",
+    ),
+    Claim(
+        "§5.1.4: A_e tends to decrease at the lower pressures (lower heave heights)",
+        verdict="ambiguous",
+        errata="errata-ch5-low-pressure-heights",
+        why="the lowest pressures are at the highest heights; below 1 kPa the slope is lower by only 1.3 standard "
+        "errors, at the lowest heights it is higher",
+    ),
+    Claim(
+        "§5.1.4 (ref. 60): A_e varies by ±10 % from the mean over the heave travel",
+        rows=("ch5.s5_1_4.A_e_variation",),
+        why="5.7 ± 3.2 % over the heights where the straight line holds, 45 % over all twelve: the range the thesis "
+        "means is not stated",
+    ),
+    Claim(
+        "§5.1.5, Eq 5.3: the hover gap follows from the leakage flow, h = Q_o/[C_DO L_p (2 P_c/rho)]^1/2",
+        rows=("ch5.eq5_3.L_p", "ch5.eq5_3.h_max"),
+        errata="errata-ch5-eq5-3-root",
+        why="as printed the root also covers C_DO L_p and gives no length; with it outside, the gaps are 0-1.35 cm, "
+        "so the skirt takes up almost all of the nominal height",
+    ),
+    Claim(
+        "§5.1.6: the heave characteristic is lift against the hover gap (Fig 5.8b), not against nominal height",
+        rows=("ch5.s5_1_6.wn_hull", "ch5.s5_1_6.wn_gap"),
+        section="ch5-heave-stiffness",
+        why="for the hull's heave the stiffness is the slope against the hull's height: 36 kN/m at the 12 deg trim, "
+        "sqrt(k/m) = 23 rad/s, where Eq 7.10 puts the heave mode (24.0); against the gap it is ten times stiffer",
+    ),
+)
+
+#: The rows of the page's key-results box.
+KEY_ROWS = (
+    "ch5.eq5_1.A_o",
+    "ch5.t5_1.Q.h+5.a20",
+    "ch5.t5_1.Q.h+6.a5",
+    "ch5.A_e.pooled",
+    "ch5.s5_1_4.A_e_variation",
+    "ch5.eq5_3.h_max",
+    "ch5.s5_1_6.wn_hull",
+)

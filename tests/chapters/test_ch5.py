@@ -102,6 +102,20 @@ def test_the_eq_5_3_erratum_arithmetic() -> None:
     assert re.search(r"\(errata-ch5-eq5-3-root\)=\n### Eq 5.3.* — misprint", text)
 
 
+def test_the_static_heave_stiffness_rows() -> None:
+    """Against the hull height the 12 deg lift gives the heave mode near Eq 7.10's 24 rad/s; against the gap ~10x."""
+    hull, gap = ch5.heave_stiffness(I, "h_n_cm"), ch5.heave_stiffness(I, "h_cm")
+    assert hull.stiffness_n_m == pytest.approx(35.5e3, rel=1e-3)  # (0.6 L_10 + 0.4 L_15) over h_n 0..+4 cm
+    assert abs(hull.natural_frequency - 24.0) < 2 and gap.stiffness_n_m > 8 * hull.stiffness_n_m
+    assert ch5.LEDGER.rebuild("ch5.s5_1_6.wn_hull", I) == hull.natural_frequency
+    for heights in ((0, 5), (1, 4), (-1, 5)):  # the choice of heights moves it by under about 1 rad/s
+        from hoverlib.craft import static_stiffness
+
+        other = static_stiffness.heave_stiffness(ch5.table(), 12, 69.4, heights)
+        assert abs(other.natural_frequency - hull.natural_frequency) < 1.1
+    assert set(ch5.KEY_ROWS) <= set(ch5.LEDGER.ids()) and len(ch5.FLOW_IDS) == 60
+
+
 # --------------------------------------------------------------------------- bad input: an error that names the problem
 
 BAD_INPUT = [
