@@ -4,7 +4,11 @@
 metric value converted with the exact inch (2.54 cm), foot, pound
 (0.45359237 kg) and pound-force (4.4482216 N), against the printed imperial
 value, within the rounding of both (:mod:`hoverlib.thesis.rounding`); and
-the cushion's length times width against its measured area (§4.1.2).
+the cushion's length times width against its measured area (§4.1.2). The model
+at full scale (:func:`full_scale`) follows Froude scaling in the arm's field, which
+the hover balance puts at about 3 g (:func:`arm_field`), and the skirt fabric's
+elastic scaling in that field is :func:`fabric_stiffness`. The page's claims and key
+results are :data:`CLAIMS` and :data:`KEY_ROWS`.
 """
 
 from __future__ import annotations
@@ -14,13 +18,15 @@ from typing import ClassVar
 
 import pandas as pd
 
+from hoverlib.craft import scaling
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants
 from hoverlib.thesis.parameters import Inputs as PageInputs
 from hoverlib.thesis.rounding import half_unit, propagate, tolerance
 
-__all__ = ["Inputs", "LEDGER", "compare", "UNITS", "PAIRS", "conversion", "conversion_table", "full_scale",
-           "cushion_rectangle"]  # fmt: skip
+__all__ = ["Inputs", "LEDGER", "compare", "CLAIMS", "KEY_ROWS", "UNITS", "PAIRS", "conversion", "conversion_table",
+           "arm_field", "full_scale", "fabric_stiffness", "cushion_rectangle"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -101,18 +107,85 @@ def cushion_rectangle(inputs: Inputs) -> float:
     return constants.get("cushion_length_m") * constants.get("cushion_width_m")
 
 
+def arm_field() -> float:
+    """The field the model hovers in (g): the hover balance at the 2.0 kPa operating pressure of §4.4.2.
+
+    ``P_c A_e / (m g)`` with the measured cushion area 1.039 m^2 and the 69.4 kg
+    total mass (:func:`hoverlib.craft.scaling.hover_field`): about 3 g. The arm's
+    radius and speed are not printed, so the field is inferred, as Chapter 9 takes it.
+    """
+    return scaling.hover_field(constants.get("simulator_mean_pressure_kPa"), constants.get("cushion_area_m2"),
+                               constants.get("mass_total_kg"), constants.get("g_m_s2"))  # fmt: skip
+
+
 def full_scale(inputs: Inputs) -> pd.DataFrame:
-    """The model's dimensions at full scale (Froude: length / scale, mass / scale^3, time / scale^1/2)."""
-    k = inputs.model_scale
+    """The model's dimensions at full scale: Froude scaling, the same air density, in the arm's field.
+
+    Lengths ``/ scale``, areas ``/ scale^2``, masses ``/ scale^3`` (in any field); times
+    ``sqrt(g_model / (scale g))``: shown at earth gravity and in :func:`arm_field`.
+    """
+    k, g = inputs.model_scale, arm_field()
     rows = {
         "hull length (m)": (constants.get("hull_length_m"), constants.get("hull_length_m") / k),
         "hull beam (m)": (constants.get("hull_beam_m"), constants.get("hull_beam_m") / k),
         "cushion area (m²)": (constants.get("cushion_area_m2"), constants.get("cushion_area_m2") / k**2),
         "total mass (t)": (constants.get("mass_total_kg") / 1e3, constants.get("mass_total_kg") / 1e3 / k**3),
-        "time scale (full / model)": (1.0, k**-0.5),
+        "time, model at earth gravity": (1.0, k**-0.5),
+        f"time, model in the arm's field ({g:.2f} g)": (1.0, (g / k) ** 0.5),
     }
     return pd.DataFrame(rows, index=["model", "full scale"]).T
 
 
 LEDGER.register("ch4.scale.full_length", lambda inputs: constants.get("hull_length_m") / inputs.model_scale)
 LEDGER.register("ch4.scale.full_mass", lambda inputs: constants.get("mass_total_kg") / inputs.model_scale**3 / 1e3)
+LEDGER.register("ch4.scale.time_factor", lambda inputs: (arm_field() / inputs.model_scale) ** 0.5)
+
+
+@LEDGER.rebuilds("ch4.s4_1_2.fabric_stiffness")
+def fabric_stiffness(inputs: Inputs) -> float:
+    """How many times too stiff the full-scale skirt fabric is on the model in the arm's field (§4.1.2).
+
+    The same fabric strains alike only in a field of ``1/scale^2`` g (28 g at 0.19,
+    :func:`hoverlib.craft.scaling.elastic_field`); in :func:`arm_field` it is
+    ``1/(scale^2 g_ratio)`` times too stiff.
+    """
+    return scaling.fabric_stiffness_error(inputs.model_scale, arm_field())
+
+
+#: The pairs that disagree (the errata's three misprints).
+MISPRINTED_PAIRS = ("ch4.conv.mass_total", "ch4.conv.roller", "ch4.conv.blade_load")
+
+#: The chapter's claims (the page's claims-and-verdicts table): verdicts from the rows, or argued on the page.
+CLAIMS = (
+    Claim(
+        "§4.1-4.4: each dimension is printed in metric and imperial units, '1.75m(5.74ft)'",
+        rows=tuple(PAIRS),
+        errata="errata-ch4-conversions",
+        why="twelve of the fifteen pairs agree within the rounding of both numbers; the total mass (154 lb for "
+        "153.0), the roller (a factor of ten) and the blade load (630 lbf for 643) do not",
+    ),
+    Claim(
+        "§4.1.2: the cushion area is measured as 1.039 m^2, with a length of 1.435 m and a width of 0.722 m",
+        rows=("ch4.cushion_area.L_times_W",),
+        why="length x width is 1.036 m^2, 0.3 % less: the footprint is not quite a rectangle, so Eq 5.3's "
+        "perimeter 2(L + W) is an approximation",
+    ),
+    Claim(
+        "§4.1.1: the model is the HD2 craft at a scale of 0.19",
+        rows=("ch4.scale.full_length", "ch4.scale.full_mass", "ch4.scale.time_factor"),
+        why="9.2 m and 10.1 t at full scale; model times are 4.0 times faster in the arm's field of about 3 g, "
+        "not the 2.3 times of earth-gravity Froude scaling",
+    ),
+    Claim(
+        "§4.1.2 (ref. 59): with the Froude number kept through the arm's field, the skirt can be scaled elastically "
+        "with a full-scale fabric",
+        rows=("ch4.s4_1_2.fabric_stiffness",),
+        section="ch4-skirt-scaling",
+        why="the same fabric strains alike only in a field of (l_f/l_m)^2 = 28 g; in the 3 g the hover balance "
+        "implies, the fabric is about 9 times too stiff for the cushion pressure",
+    ),
+)
+
+#: The rows of the page's key-results box.
+KEY_ROWS = (*MISPRINTED_PAIRS, "ch4.cushion_area.L_times_W", "ch4.scale.full_mass", "ch4.scale.time_factor",
+            "ch4.s4_1_2.fabric_stiffness")  # fmt: skip
