@@ -10,6 +10,10 @@ rigid-skirt gain (or, ``flexible=True``, times the second-order skirt dynamics o
 (Eq 7.9 with Eq 7.10, ``P_c = (m/A_e) h''``). The loop gains are parameters:
 the thesis prints none.
 
+The page's claims and key results are :data:`CLAIMS` and :data:`KEY_ROWS`; the
+§2.3.1 compressibility error is also evaluated in the arm's field
+(:func:`compressibility_factors`, :mod:`hoverlib.craft.scaling`).
+
 Every input a reader may change (the loop gains ``inner_loop_gain`` and
 ``acceleration_gain``, the cushion area ``effective_area_m2``: the parameters of
 ``ch02_control_philosophy`` in ``data/parameters.csv``) is a field of
@@ -28,9 +32,10 @@ import pandas as pd
 
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import control_system as cs
-from hoverlib.craft import static
+from hoverlib.craft import scaling, static
 from hoverlib.craft import surrogate as S
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
@@ -38,16 +43,24 @@ __all__ = [
     "Inputs",
     "LEDGER",
     "compare",
+    "CLAIMS",
+    "KEY_ROWS",
     "AREAS",
     "MASSES",
     "G_CH_IDS",
     "areas",
     "rigid_skirt_table",
     "static_gains",
+    "arm_field",
+    "compressibility_factors",
     "blocks",
+    "block_table",
     "inner_loop",
+    "inner_loop_table",
     "craft_cushion",
     "system",
+    "sensitivity",
+    "equivalent_pressure_gain",
     "blade_angle_characteristics",
     "skirt_sketch",
     "point_mass_sketch",
@@ -109,6 +122,40 @@ LEDGER.register("ch2.froude.C_B_error_exponent", lambda inputs: float(chv.froude
 LEDGER.register("ch2.froude.C_B_required_exponent", lambda inputs: float(chv.froude_exponents()["required"]))
 
 
+def arm_field(inputs: Inputs) -> float:
+    """The field the model hovers in (g): the hover balance at the 2.0 kPa operating pressure of §4.4.2.
+
+    ``P_c A_e / (m g)`` with ``A_e`` the ``effective_area_m2`` input and the 69.4 kg
+    total mass (:func:`hoverlib.craft.scaling.hover_field`); the arm's radius and
+    speed are not printed, so this is the field the thesis's own numbers imply
+    (about 3 g), as Chapter 9 takes it.
+    """
+    return scaling.hover_field(constants.get("simulator_mean_pressure_kPa"), inputs.effective_area_m2,
+                               constants.get("mass_total_kg"), constants.get("g_m_s2"))  # fmt: skip
+
+
+@LEDGER.rebuilds("ch2.froude.C_B_error_factor")
+def compressibility_error_in_field(inputs: Inputs) -> float:
+    """The model's ``C_B`` over its Froude-scaled value in the arm's field (:func:`arm_field`), ``P_A`` unscaled."""
+    return scaling.adiabatic_stiffness_error(constants.get("model_scale"), arm_field(inputs))
+
+
+def compressibility_factors(inputs: Inputs) -> pd.DataFrame:
+    """§2.3.1 at the 0.19 scale: the model's ``C_B`` over the correctly scaled one, by the field the model is in.
+
+    Rows: earth gravity (the dimensional analysis of :func:`~hoverlib.craft.compressible_heave.froude_exponents`),
+    the hover-balance field of :func:`arm_field`, and the field ``l_f/l_m`` g at which ``C_B`` scales correctly.
+    """
+    k = constants.get("model_scale")
+    fields = {"earth gravity": 1.0, "the arm's field (hover balance at 2.0 kPa)": arm_field(inputs),
+              "a field of l_f/l_m g": 1.0 / k}  # fmt: skip
+    return pd.DataFrame(
+        {"field (g)": list(fields.values()),
+         "model C_B / scaled C_B": [scaling.adiabatic_stiffness_error(k, g) for g in fields.values()]},
+        index=pd.Index(list(fields), name="the model hovers in"),
+    )  # fmt: skip
+
+
 @functools.cache  # printed data: depends on no parameter
 def static_gains() -> dict[str, float]:
     """Median Table 5.1 slopes ``dP_L/dalpha`` and ``dP_c/dalpha`` (kPa/deg) over the heights in Table A's range."""
@@ -121,6 +168,9 @@ def static_gains() -> dict[str, float]:
             )
     a = np.array(rows)
     return {"dP_L/dalpha": float(np.median(a[:, 0])), "dP_c/dalpha": float(np.median(a[:, 1]))}
+
+
+LEDGER.register("ch2.s2_2.dPc_dalpha", lambda inputs: static_gains()["dP_c/dalpha"])
 
 
 def blocks(inputs: Inputs, flexible: bool = False) -> dict[str, control.TransferFunction]:
@@ -144,6 +194,41 @@ def blocks(inputs: Inputs, flexible: bool = False) -> dict[str, control.Transfer
     }
 
 
+def _poles(sys, n: int | None = None) -> str:
+    """The poles, one of each complex pair, nearest the imaginary axis first (the first ``n``)."""
+    p = np.sort_complex(control.poles(sys))[::-1]
+    p = p[p.imag >= -1e-9][:n]
+    return ", ".join(f"{v.real:.1f}" if abs(v.imag) < 1e-9 else f"{v.real:.1f} ± {abs(v.imag):.1f}j" for v in p)
+
+
+def block_table(inputs: Inputs) -> pd.DataFrame:
+    """Each block of :func:`blocks`: its static gain and poles (one of each pair), nearest the imaginary axis first."""
+    rows = {}
+    for name, blk in blocks(inputs).items():
+        rows[name] = {"static gain": f"{float(np.real(control.dcgain(blk))):.4g}",
+                      "poles (rad/s)": _poles(blk) if len(control.poles(blk)) else "none (a gain)"}  # fmt: skip
+    out = pd.DataFrame(rows).T
+    out.index.name = "block"
+    return out
+
+
+def inner_loop_table(inputs: Inputs) -> pd.DataFrame:
+    """The inner loop open (``k_p`` = 0) and closed (the ``inner_loop_gain`` input): static gains, slowest poles.
+
+    The static gains are per unit servo command ``d``; the poles are the three
+    nearest the imaginary axis (one of each complex pair).
+    """
+    rows = {}
+    for label, k_p in (("open (k_p = 0)", 0.0), (f"closed (k_p = {inputs.inner_loop_gain:g} deg/kPa)", None)):
+        sys = inner_loop(inputs, k_p)
+        g = np.real(control.dcgain(sys)).ravel()
+        rows[label] = {"alpha per command": f"{g[0]:.3f}", "P_L (kPa per command)": f"{g[1]:.3f}",
+                       "P_c (kPa per command)": f"{g[2]:.3f}", "slowest poles (rad/s)": _poles(sys, 3)}  # fmt: skip
+    out = pd.DataFrame(rows).T
+    out.index.name = "inner loop"
+    return out
+
+
 def inner_loop(inputs: Inputs, k_p: float | None = None):
     """Fig 2.3 closed with pressure gain ``k_p`` (deg/kPa; default the ``inner_loop_gain`` input)."""
     b = blocks(inputs)
@@ -165,6 +250,29 @@ def system(inputs: Inputs, k_p: float | None = None, k_a: float | None = None, f
     return cs.heave_control_system(b["G_alpha"], b["G_alphaL"], b["G_LC"], b["G_ch"], b["G_hc"], k_p=k_p, k_a=k_a)
 
 
+def sensitivity(inputs: Inputs, w: np.ndarray) -> np.ndarray:
+    """``|h''/h_w|`` with both loops closed over that of the craft-cushion dynamics alone, at ``w`` (rad/s).
+
+    As Fig 2.6 is drawn the wave enters at the summing point of ``P_c``, so the
+    ratio is the magnitude of the loops' sensitivity function ``1/(1 + L)``.
+    """
+    w = np.asarray(w, dtype=float)
+    full, passive = system(inputs), craft_cushion(inputs)
+    return np.abs(full(1j * w)[3, 1]) / np.abs(passive(1j * w)[1, 1])
+
+
+def equivalent_pressure_gain(inputs: Inputs) -> float:
+    """``k_p + k_a G_ch`` (deg/kPa): with the rigid-skirt gain, acceleration feedback is pressure feedback.
+
+    ``h'' = G_ch P_c`` with ``G_ch`` a gain, so ``u = d - k_p P_c - k_a h''`` is
+    ``d - (k_p + k_a G_ch) P_c``: Fig 2.6 with ``(k_p, k_a)`` is the inner loop
+    alone with this gain (``tests/chapters/test_ch2.py`` checks the two
+    interconnections agree). With the flexible skirt (``blocks(flexible=True)``) they differ.
+    """
+    g_ch = float(np.real(control.dcgain(blocks(inputs)["G_ch"])))
+    return inputs.inner_loop_gain + inputs.acceleration_gain * g_ch
+
+
 #: marker of each printed blade angle (deg) in :func:`blade_angle_characteristics` (greyscale-readable)
 _ALPHA_MARKERS = {0: "o", 5: "s", 10: "D", 15: "^", 20: "v"}
 
@@ -181,7 +289,7 @@ def blade_angle_characteristics(ax=None):
     import matplotlib.pyplot as plt
 
     if ax is None:
-        _, ax = plt.subplots(figsize=(7.5, 4.5))
+        _, ax = plt.subplots(figsize=(7, 4.2))
     t = data.load_table_5_1()
     for a, g in t.groupby("alpha_deg"):
         g = g.sort_values("h_n_cm")
@@ -209,7 +317,7 @@ def skirt_sketch(ax=None):
     from matplotlib.patches import Arc, Rectangle
 
     if ax is None:
-        _, ax = plt.subplots(figsize=(7.5, 4.0))
+        _, ax = plt.subplots(figsize=(7, 3.75))
     ax.set_xlim(-0.3, 10.3)
     ax.set_ylim(-0.6, 5.4)
     ax.set_aspect("equal")
@@ -272,3 +380,53 @@ def point_mass_sketch(ax=None):
     ax.annotate("", xy=(4.0, 4.3), xytext=(4.0, 2.6), arrowprops=dict(arrowstyle="-|>", lw=1.2, color="black"))
     ax.text(4.15, 3.6, r"$\ddot h = A_e \Delta P_c / m$", fontsize=10)
     return ax
+
+
+#: The chapter's claims (the page's claims-and-verdicts table): verdicts from the rows, or argued on the page.
+CLAIMS = (
+    Claim(
+        "§2.2: changing the blade angle shifts the fan's pressure-flow characteristic, so the blade angle controls "
+        "the cushion pressure (Fig 2.2)",
+        rows=("ch2.s2_2.dPc_dalpha",),
+        why="Table 5.1: about 0.09 kPa per degree at the mid heights, so the 20 deg stroke moves P_c by about "
+        "1.8 kPa, nearly the whole operating pressure",
+    ),
+    Claim(
+        "§2.2: the inner loop works if the static gain P_c/alpha is large enough and its time constant small enough",
+        verdict="rebuilt only",
+        section="ch2-bandwidth",
+        why="the gain is ample, the time constant is not: the slowest poles of the identified blocks (12.3 and "
+        "13.2 rad/s, Eqs 7.1-7.2) lie below the heave mode (24-26 rad/s, Eqs 7.10-7.11)",
+    ),
+    Claim(
+        "§2.3.1: when P_A is not scaled, the model's adiabatic stiffness C_B is (l_f/l_m)^-2 in error",
+        rows=("ch2.froude.C_B_error_exponent", "ch2.froude.C_B_required_exponent", "ch2.froude.C_B_error_factor"),
+        errata="errata-ch2-froude",
+        why="the error is (l_f/l_m)^+1: the model's cushion is 5.3 times too stiff at earth gravity, 1.7 times in "
+        "the arm's field of about 3 g; -2 is the exponent of the law C_B must follow",
+    ),
+    Claim(
+        "§2.4: for a rigid skirt the craft-cushion dynamics G_ch is merely the gain A_e/(M_H + M_S)",
+        rows=tuple(G_CH_IDS),
+        why="M_S is not printed and A_e has two readings: 1.5-1.7 g per kPa with everything that heaves, up to "
+        "4.1 g per kPa on the bare hull",
+    ),
+    Claim(
+        "§2.5: a cushion-pressure loop alone is inadequate; feeding back the heave acceleration completes the "
+        "control (Fig 2.6)",
+        verdict="rebuilt only",
+        section="ch2-overall",
+        why="with the rigid-skirt G_ch the acceleration loop is more pressure feedback (h'' = G_ch P_c); as drawn "
+        "the loops attenuate the acceleration below the heave mode and amplify it above, and cannot move the "
+        "heave mode, since the drawing has no path from the craft's motion to its gap",
+    ),
+)
+
+#: The rows of the page's key-results box.
+KEY_ROWS = (
+    "ch2.s2_2.dPc_dalpha",
+    "ch2.G_ch.rigid.total.measured_area",
+    "ch2.G_ch.rigid.total.lift_slope_area",
+    "ch2.froude.C_B_error_exponent",
+    "ch2.froude.C_B_error_factor",
+)

@@ -51,9 +51,43 @@ def test_rigid_skirt_rows_are_the_table() -> None:
     tab = ch2.rigid_skirt_table(INPUTS)
     for rid, (mass, area) in ch2.G_CH_IDS.items():
         assert ch2.LEDGER.rebuild(rid, INPUTS) == tab.loc[ch2.MASSES[mass][0], area]
-    assert set(ch2.G_CH_IDS) | {"ch2.froude.C_B_error_exponent", "ch2.froude.C_B_required_exponent"} == set(
-        ch2.LEDGER.ids()
+    froude = {"ch2.froude.C_B_error_exponent", "ch2.froude.C_B_required_exponent", "ch2.froude.C_B_error_factor"}
+    assert set(ch2.G_CH_IDS) | froude | {"ch2.s2_2.dPc_dalpha"} == set(ch2.LEDGER.ids())
+
+
+def test_with_the_rigid_skirt_acceleration_feedback_is_pressure_feedback() -> None:
+    """h'' = G_ch P_c: Fig 2.6 with (k_p, k_a) is Fig 2.6 with (k_p + k_a G_ch, 0); not so for the flexible skirt."""
+    k = ch2.equivalent_pressure_gain(INPUTS)
+    assert k == pytest.approx(INPUTS.inner_loop_gain + INPUTS.acceleration_gain * 1e3 * 1.039 / 69.4, rel=1e-9)
+    s = np.array([1j, 10j, 24j, 100j])
+    a, b = ch2.system(INPUTS), ch2.system(INPUTS, k, 0.0)
+    np.testing.assert_allclose([a(x) for x in s], [b(x) for x in s], rtol=1e-9, atol=1e-12)
+    af, bf = ch2.system(INPUTS, flexible=True), ch2.system(INPUTS, k, 0.0, flexible=True)
+    assert np.max(np.abs(af(s[2]) - bf(s[2]))) > 1.0
+
+
+def test_as_drawn_the_loops_are_a_sensitivity_that_cannot_move_the_heave_mode() -> None:
+    w = np.array([1.0, 10.0, 50.0])
+    r = ch2.sensitivity(INPUTS, w)
+    assert r[0] < 0.5 and r[1] < 1.0 < r[2]  # attenuation below the heave mode, the waterbed above
+    for k_p, k_a in ((0.0, 0.0), (10.0, 0.5), (50.0, 3.0)):  # the heave pair of G_hc (Eq 7.10) at every gain
+        poles = control.poles(ch2.system(INPUTS, k_p, k_a))
+        assert np.min(np.abs(poles - complex(-4.8, 23.515))) < 0.01
+
+
+def test_compressibility_error_in_the_arms_field() -> None:
+    f = ch2.compressibility_factors(INPUTS)
+    assert f["model C_B / scaled C_B"].iloc[0] == pytest.approx(1 / 0.19, rel=1e-12)
+    assert 3.0 < ch2.arm_field(INPUTS) < 3.1
+    assert ch2.LEDGER.rebuild("ch2.froude.C_B_error_factor", INPUTS) == pytest.approx(
+        1 / (0.19 * ch2.arm_field(INPUTS)), rel=1e-12
     )
+    assert f["model C_B / scaled C_B"].iloc[2] == pytest.approx(1.0, rel=1e-12)
+
+
+def test_the_static_authority_row_is_the_median_slope() -> None:
+    assert ch2.LEDGER.rebuild("ch2.s2_2.dPc_dalpha", INPUTS) == pytest.approx(0.088, abs=5e-4)
+    assert set(ch2.KEY_ROWS) <= set(ch2.LEDGER.ids())
 
 
 # --------------------------------------------------------------------------- bad input: an error that names the problem
