@@ -44,6 +44,33 @@ def test_demo_record_follows_the_inputs() -> None:
     np.testing.assert_array_equal(quiet.y, quiet.clean["y"])
 
 
+def test_a_step_determines_every_factor_of_eq_7_1_less_well_than_the_random_input() -> None:
+    """§3.1.2: the same length and noise, two inputs; the Cramér-Rao bound depends on the input, not the draw."""
+    tab = ch3.input_design(INPUTS)
+    assert (tab["ratio"] > 1.5).all(), tab
+    fast = tab.loc["real pole (s+156.2)"]
+    assert fast.iloc[0] < 2.0 < 8.0 < fast.iloc[1]  # percent: about 1.4 against 11
+    other = ch3.input_design(INPUTS.replace(identification_seed=INPUTS.identification_seed + 7))
+    step = tab.columns[1]  # the step is the same input under any seed: its bound does not depend on the noise drawn
+    np.testing.assert_allclose(other[step].to_numpy(), tab[step].to_numpy(), rtol=1e-6)
+    assert (other["ratio"] > 1.5).all()  # another random binary sequence: the same verdict
+
+
+def test_the_page_has_no_rows_and_its_box_says_so() -> None:
+    assert ch3.LEDGER.ids() == [] and ch3.KEY_ROWS == ()
+    box = ch3.LEDGER.key_results(ch3.KEY_ROWS, INPUTS)
+    assert "prints no number" in box._repr_html_() and "scorecard" not in box._repr_html_().lower()
+    table = ch3.LEDGER.claims(ch3.CLAIMS, INPUTS)
+    assert list(table["verdict"]) == [c.verdict for c in ch3.CLAIMS]
+
+
+def test_the_flat_plate_is_eq_7_11_at_unit_gain() -> None:
+    import control
+
+    assert float(control.dcgain(ch3.FLAT_PLATE)) == pytest.approx(1.0)
+    np.testing.assert_allclose(np.abs(control.poles(ch3.FLAT_PLATE)), 26.0, rtol=1e-12)
+
+
 # --------------------------------------------------------------------------- bad input: an error that names the problem
 
 BAD_INPUT = [
