@@ -402,7 +402,7 @@ CLAIMS = (
         "§2.3.1: when P_A is not scaled, the model's adiabatic stiffness C_B is (l_f/l_m)^-2 in error",
         rows=("ch2.froude.C_B_error_exponent", "ch2.froude.C_B_required_exponent", "ch2.froude.C_B_error_factor"),
         errata="errata-ch2-froude",
-        why="the error is (l_f/l_m)^+1: the model's cushion is 5.3 times too stiff at earth gravity, 1.7 times in "
+        why="the error has the exponent +1: the model's cushion is 5.3 times too stiff at earth gravity, 1.7 times in "
         "the arm's field of about 3 g; -2 is the exponent of the law C_B must follow",
     ),
     Claim(
@@ -416,9 +416,9 @@ CLAIMS = (
         "control (Fig 2.6)",
         verdict="rebuilt only",
         section="ch2-overall",
-        why="with the rigid-skirt G_ch the acceleration loop is more pressure feedback (h'' = G_ch P_c); as drawn "
-        "the loops attenuate the acceleration below the heave mode and amplify it above, and cannot move the "
-        "heave mode, since the drawing has no path from the craft's motion to its gap",
+        why="with the rigid-skirt G_ch the acceleration is G_ch times P_c, so its loop is more pressure feedback; "
+        "as drawn the loops attenuate the acceleration below the heave mode and amplify it above, and cannot "
+        "move the heave mode, since the drawing has no path from the craft's motion to its gap",
     ),
 )
 

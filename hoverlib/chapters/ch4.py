@@ -165,9 +165,9 @@ CLAIMS = (
         "153.0), the roller (a factor of ten) and the blade load (630 lbf for 643) do not",
     ),
     Claim(
-        "§4.1.2: the cushion area is measured as 1.039 m^2, with a length of 1.435 m and a width of 0.722 m",
+        "§4.1.2: the cushion area is measured as 1.039 m², with a length of 1.435 m and a width of 0.722 m",
         rows=("ch4.cushion_area.L_times_W",),
-        why="length x width is 1.036 m^2, 0.3 % less: the footprint is not quite a rectangle, so Eq 5.3's "
+        why="length x width is 1.036 m², 0.3 % less: the footprint is not quite a rectangle, so Eq 5.3's "
         "perimeter 2(L + W) is an approximation",
     ),
     Claim(

@@ -383,22 +383,22 @@ CLAIMS = (
         "§5.1.2: the flow rates of Table 5.1 follow from the loop-to-cushion pressure drop by Eq 5.1 with C_D = 0.5",
         rows=FLOW_IDS,
         errata="errata-t5-1-q-h5-a20",
-        why="one common factor C_D A_o sqrt(2/rho) (A_o = 240 cm^2, fitted) gives every printed Q within the rounding "
-        "of its pressures but two; a check of the thesis's arithmetic, not of Eq 5.1 as physics",
+        why="one orifice area (A_o = 240 cm², fitted) gives every printed Q within the rounding of its pressures "
+        "but two; a check of the thesis's arithmetic, not of Eq 5.1 as physics",
     ),
     Claim(
-        "Eq 5.1: Q = C_D A_o [2 (P_L - P_c)]^1/2",
+        "Eq 5.1 as printed: Q is C_D A_o times the square root of 2 (P_L - P_c)",
         verdict="misprint",
         errata="errata-ch5-eq5-1-density",
-        why="the density is missing: only Q = C_D A_o [2 (P_L - P_c)/rho]^1/2 is a flow rate, the form of Eq 5.3 "
+        why="the air density is missing: only the root of 2 (P_L - P_c)/rho makes a flow rate, the form of Eq 5.3 "
         "and Appendix C",
     ),
     Claim(
         "§5.1.4: lift against cushion pressure is a straight line whose slope is the effective area A_e",
         rows=("ch5.A_e.pooled",),
         errata="errata-ch5-effective-area",
-        why="the line holds (slope 1.161 ± 0.016 m^2, the five blade angles alike), but it is 12 % above the "
-        "measured cushion area 1.039 m^2 that the thesis also calls A_e",
+        why="the line holds (slope 1.161 ± 0.016 m², the five blade angles alike), but it is 12 % above the "
+        "measured cushion area 1.039 m² that the thesis also calls A_e",
     ),
     Claim(
         "§5.1.4: A_e tends to decrease at the lower pressures (lower heave heights)",
@@ -414,7 +414,7 @@ CLAIMS = (
         "means is not stated",
     ),
     Claim(
-        "§5.1.5, Eq 5.3: the hover gap follows from the leakage flow, h = Q_o/[C_DO L_p (2 P_c/rho)]^1/2",
+        "§5.1.5, Eq 5.3: the hover gap follows from the leakage flow by the orifice law, with C_DO = 0.61",
         rows=("ch5.eq5_3.L_p", "ch5.eq5_3.h_max"),
         errata="errata-ch5-eq5-3-root",
         why="as printed the root also covers C_DO L_p and gives no length; with it outside, the gaps are 0-1.35 cm, "
@@ -425,7 +425,8 @@ CLAIMS = (
         rows=("ch5.s5_1_6.wn_hull", "ch5.s5_1_6.wn_gap"),
         section="ch5-heave-stiffness",
         why="for the hull's heave the stiffness is the slope against the hull's height: 36 kN/m at the 12 deg trim, "
-        "sqrt(k/m) = 23 rad/s, where Eq 7.10 puts the heave mode (24.0); against the gap it is ten times stiffer",
+        "a heave frequency of 23 rad/s with the 69.4 kg, where Eq 7.10 puts the heave mode (24.0); against the gap "
+        "it is ten times stiffer",
     ),
 )
 
