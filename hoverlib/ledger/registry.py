@@ -237,12 +237,14 @@ class Chapter:
         foreign = [r for r in ids if not r.startswith(self.prefix + ".")]
         if foreign:
             raise KeyError(f"not rows of page {self.prefix!r}: {foreign}")
-        card, _ = self.card(ids, inputs)
+        card = self.card(ids, inputs)[0] if ids else pd.DataFrame(columns=["id", "status"])  # prose verdicts only
         return claims_table(claims, card)
 
     def key_results(self, ids: Iterable[str], inputs: Any = None, *, extra_digits: int = 1) -> KeyResults:
         """The page's "Key results" box (:func:`~.claims.key_results`): rows ``ids`` and a link to the rest."""
-        return key_results(self.compare(ids, inputs, extra_digits=extra_digits), self.chapter, len(self.ids()))
+        ids = list(ids)
+        table = self.compare(ids, inputs, extra_digits=extra_digits) if ids else pd.DataFrame()
+        return key_results(table, self.chapter, len(self.ids()))
 
 
 def chapter(prefix: str) -> Chapter:
