@@ -40,11 +40,13 @@ import pandas as pd
 
 from hoverlib.craft import lumped_parameter as lp
 from hoverlib.ledger import Chapter
-from hoverlib.thesis import data
+from hoverlib.ledger.claims import Claim
+from hoverlib.thesis import data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
     "Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table", "eq_a5_exponent",
+    "lag_split", "CLAIMS", "KEY_ROWS", "TEN_TIMES_ROW",
 ]  # fmt: skip
 
 
@@ -164,3 +166,91 @@ def eq_a5_exponent() -> tuple[float, float]:
 
 
 LEDGER.register("appA.eq_A5.exponent", lambda inputs: eq_a5_exponent()[0])
+
+
+def lag_split(inputs: Inputs) -> pd.DataFrame:
+    """Where the identified lag of ``P_c/alpha`` sits: 63 % rise times of its two factors against Appendix A's model.
+
+    Rows: the model (rigid walls, absolute pressure), ``G_LC`` (loop to cushion, Eq 7.3),
+    ``G_alphaL`` (blade angle to loop pressure, Eq 7.2) and their product (the response
+    §7.1.1 compares). Columns: the 63 % rise time (s, each normalised to its static
+    gain), its ratio to the model's, and the wall bulk modulus ``beta_el`` (Pa) that would
+    make the model as slow (:func:`hoverlib.craft.lumped_parameter.wall_modulus_matching`;
+    ``nan`` for the model itself). ``G_LC`` lies wholly inside Appendix A's air path;
+    ``G_alphaL`` also holds the fan's own pressure response to the blade angle, which
+    Appendix A (``P_c/P_f``) does not model.
+    """
+    base = model(inputs).rise_time
+    rows = {"Appendix A, rigid walls (Eq A1)": base}
+    rows["G_LC, loop to cushion (Eq 7.3)"] = lp.rise_time(models.G_LC())
+    rows["G_alphaL, blade angle to loop (Eq 7.2)"] = lp.rise_time(models.G_alphaL())
+    rows["G_alphaL G_LC, blade angle to cushion (Eqs 7.2-7.3)"] = lp.identified_rise_time()
+    out = pd.DataFrame({"63 % rise time (s)": rows})
+    out["over Appendix A"] = out["63 % rise time (s)"] / base
+    out["beta_el to match (Pa)"] = [
+        math.nan if t <= base else lp.wall_modulus_matching(t, air_temperature_c=inputs.air_temperature_c)
+        for t in out["63 % rise time (s)"]
+    ]
+    return out
+
+
+#: Chapter 7's row that judges §7.1.1's "10 times" against this model (a claim of this page, judged there).
+TEN_TIMES_ROW = "ch7.fig7_4.tau_ratio_appA"
+
+#: The claims of Appendix A (and of §2.2.1 and §7.1.1 about it), with the rows or the errata entry that judge each.
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "A1-A4: the air path from fan chamber to cushion is one lump, a second-order lag P_c/P_f with "
+        "omega_n = (L_h C_h)^-1/2 and zeta = R_h C_h/(2 omega_n)",
+        verdict="misprint",
+        errata="errata-appA-a4",
+        why="A4 as printed has the dimension of a time squared; matching A1 with A2 gives zeta = R_h C_h omega_n/2, "
+        "the form used here",
+    ),
+    Claim(
+        "A5: from the pressure-flow characteristics of the model, Delta P = P_f - P_c is proportional to Q",
+        rows=("appA.eq_A5.exponent",),
+        errata="errata-appA-a5",
+        why="over Table 5.1 the exponent of Q is 1.81 +- 0.11, not 1: R_h is a secant slope that depends on the "
+        "operating point",
+    ),
+    Claim(
+        "A8: the air's bulk modulus is beta_ef = gamma P_mean = 0.7 (P_f + P_c)",
+        verdict="ambiguous",
+        errata="errata-appA-a8",
+        why="the adiabatic modulus is gamma times the absolute pressure (as Eq B6, C23 and C_B have it); with the "
+        "gauge pressures of the tables A8 is 55 times too compliant, and the two readings answer §7.1.1 oppositely",
+    ),
+    Claim(
+        "§2.2.1, A7: applying the model founders on the bulk modulus beta_el of the fabric walls, which is not solved",
+        rows=("appA.tau", "appA.beta_el_required"),
+        section="appa-evaluated",
+        why="with rigid walls, the fastest case, the model evaluates; a wall modulus of about 3 kPa, the order of the "
+        "loop's inflation pressure, would make it as slow as the test",
+    ),
+    Claim(
+        "§7.1.1, Fig 7.4: the model's response is too fast; judging from the time constant, by 10 times",
+        verdict="not reproduced",
+        errata="errata-appA-ten-times",
+        why="16 times, judged by Chapter 7's row: the direction and the order of magnitude hold; with A8 as printed "
+        "the model is not too fast at all (0.85)",
+    ),
+    Claim(
+        "§7.1.1: the model validates the response of the cushion pressure to step blade-angle changes",
+        rows=("appA.tau_identified",),
+        section="appa-where-the-lag-is",
+        why="A1 is P_c/P_f; half the identified lag of P_c/alpha is in G_alphaL, blade angle to loop pressure, which "
+        "holds the fan's own response; the part inside A1's path, G_LC, is still 6 times slower than rigid walls",
+    ),
+)
+
+#: The rows a reader should remember: the model evaluated, the comparison of §7.1.1, A5.
+KEY_ROWS: tuple[str, ...] = (
+    "appA.wn",
+    "appA.zeta",
+    "appA.tau",
+    "appA.tau_gauge",
+    "appA.tau_identified",
+    "appA.beta_el_required",
+    "appA.eq_A5.exponent",
+)

@@ -66,6 +66,7 @@ __all__ = [
     "appendix_a_model",
     "identified_rise_time",
     "wall_modulus_required",
+    "wall_modulus_matching",
 ]
 
 
@@ -375,3 +376,18 @@ def wall_modulus_required(*, air_temperature_c: float) -> float:
     """Wall bulk modulus ``beta_el`` (Pa) that makes the absolute-pressure model as slow as the identified response."""
     return wall_modulus_for(identified_rise_time(), **_flow_path(air_temperature_c),
                             beta_ef_pa=_air_modulus("absolute"))  # fmt: skip
+
+
+def wall_modulus_matching(target_rise_time_s: float, *, air_temperature_c: float) -> float:
+    """Wall bulk modulus ``beta_el`` (Pa) that gives Appendix A's model (absolute pressure) a stated 63 % rise time.
+
+    :func:`wall_modulus_for` on the flow path of :func:`appendix_a_model` (Table B,
+    ``R_h`` of Table 5.1, air at ``air_temperature_c``), so that any response, not only
+    :func:`identified_rise_time`, can be matched (a part of the identified path, say).
+
+    Raises
+    ------
+    ValueError
+        if the target is not slower than the rigid-wall model, or not finite and positive.
+    """
+    return wall_modulus_for(target_rise_time_s, **_flow_path(air_temperature_c), beta_ef_pa=_air_modulus("absolute"))
