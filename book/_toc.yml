@@ -27,6 +27,7 @@ parts:
       - file: appE_powell
       - file: appF_modified_heave
       - file: appG_wiener
+      - file: table_a
   - caption: Using hoverlib
     numbered: false
     chapters:

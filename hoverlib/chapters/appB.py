@@ -35,8 +35,9 @@ import numpy as np
 import pandas as pd
 
 from hoverlib.craft import transmission_line as tl
-from hoverlib.craft.lumped_parameter import rise_time
+from hoverlib.craft.lumped_parameter import identified_rise_time, rise_time, table_5_1_resistance
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 from hoverlib.thesis.rounding import half_unit, propagate, tolerance
@@ -63,6 +64,11 @@ __all__ = [
     "c_alpha_check",
     "k_c_check",
     "time_lag_table",
+    "TABLE_A_ROWS",
+    "line_at_heave_frequencies",
+    "compliant_walls",
+    "CLAIMS",
+    "KEY_ROWS",
 ]
 
 @dataclass(frozen=True)
@@ -395,3 +401,133 @@ def z_c_working(inputs: Inputs) -> float:
     c = column("2.55")
     speed = c["L"][0] / c["tau_C"][0]
     return tl.characteristic_impedance(air(inputs)["rho"], speed, c["A_d"][0]) / tl.G_KGF
+
+
+#: Every ledger row of Table A (the companion page "Table A, cell by cell" compares them all).
+TABLE_A_ROWS: tuple[str, ...] = (
+    *(row_id(e, c) for e, cols in ENTRIES.items() for c in cols),
+    row_id("tau_S_SI", MODEL_COLUMN),
+)
+
+
+# --------------------------------------------------------------------------- the line at heave frequencies
+
+
+def line_at_heave_frequencies(inputs: Inputs, omega: float = 25.0, col: str = MODEL_COLUMN) -> dict[str, float]:
+    """How far the line is from a static gain at ``omega`` (rad/s, default 25: the heave pair of Eqs 7.10-7.11).
+
+    ``omega tau_C`` (the line's electrical length), the first resonance of B12,
+    ``pi/(2 tau_C)`` (rad/s), and ``|B1(j omega)| / K_C``, the exact line's magnitude
+    relative to its static gain, at Table A column ``col``.
+    """
+    k, v1, v2, tau = model_inputs(inputs, col)
+    mag = float(np.abs(tl.exact_response(np.array([omega]), k, v1, v2, tau))[0]) / k
+    return {"omega tau_C": omega * tau, "B12 resonance (rad/s)": math.pi / (2 * tau), "|B1| / K_C": mag}
+
+
+def compliant_walls(inputs: Inputs, col: str = MODEL_COLUMN) -> pd.DataFrame:
+    """The line with rigid walls (Eq B6) and with the effective bulk modulus that gives ``tau_S`` the identified lag.
+
+    ``tau_S = V R_L1 / beta_e`` (section 4, with ``rho c^2 = beta_e``): the ``beta_e``
+    that makes it the 63 % rise time of the identified ``G_alphaL G_LC`` (Eqs 7.2-7.3)
+    is ``V R_L1 g / t_63``. At that modulus the wave speed is ``(beta_e/rho)^1/2``, and
+    with it the line delay ``L/c`` and B12's first resonance ``pi/(2 tau_C)``. The
+    resistance of the simple lumped model, ``R_L1 g``, is shown beside Appendix A's
+    ``R_h`` (Table 5.1's secant slope): ``tau_S`` is Appendix A's ``R_h C_h``.
+    Columns ``rigid walls`` and ``matching the identified lag``.
+    """
+    a = air(inputs)
+    c = column(col)
+    v, r_l1, l_line = c["V"][0], tl.G_KGF * c["R_L1"][0], c["L"][0]
+    rigid = a["gamma"] * (c["P_c"][0] + a["p_atm"])
+    matched = v * r_l1 / identified_rise_time()
+    rows = {}
+    for name, beta in (("rigid walls", rigid), ("matching the identified lag", matched)):
+        speed = math.sqrt(beta / a["rho"])
+        tau_c = tl.line_delay(l_line, speed)
+        rows[name] = {
+            "beta_e (kPa)": beta / 1e3,
+            "c (m/s)": speed,
+            "tau_C = L/c (ms)": 1e3 * tau_c,
+            "pi/(2 tau_C) (rad/s)": math.pi / (2 * tau_c),
+            "tau_S (ms)": 1e3 * tl.simple_lumped_time_constant(v, r_l1, beta),
+        }
+    out = pd.DataFrame(rows)
+    out.loc["R_L1 g (Pa s/m³)"] = r_l1
+    out.loc["R_h of Appendix A (Pa s/m³)"] = table_5_1_resistance()
+    return out
+
+
+# --------------------------------------------------------------------------- claims and key results
+
+#: The claims of Appendix B (and of §2.2.1 about it), with the rows or the errata entry that judge each.
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "B4: the line delay is tau_c = (I_d C_d)^1/2, equivalently L/C",
+        verdict="misprint",
+        errata="errata-appB-b4",
+        why="(I_d C_d)^1/2 is a delay per unit length, 1/c; Table A's tau_C = 0.0042 s is L/c with Table B's L",
+    ),
+    Claim(
+        "Table A: the resistances, v_1, v_2, gains and time constants of the line at four operating conditions",
+        rows=tuple(r for r in TABLE_A_ROWS if "tau_S_SI" not in r),
+        section="appb-table-a",
+        why="34 of the 40 derived entries follow from the printed inputs within rounding; three are misprints, three "
+        "follow from the table's own rounded intermediates",
+    ),
+    Claim(
+        "Table A prints the resistances in Kg/m^2/m^3/sec",
+        rows=(row_id("tau_S_SI", MODEL_COLUMN),),
+        errata="errata-appB-units",
+        why="read as kilogram-force (mm of water per m^3/s) every entry follows; read as SI, tau_S comes out ten "
+        "times short",
+    ),
+    Claim(
+        "B8: R_f = -Delta P_f/Delta Q_s, equivalently Delta P_f/Delta Q_f (printed negative in Table A)",
+        verdict="ambiguous",
+        errata="errata-appB-rf-sign",
+        why="the two forms differ in sign; B2, B3 and B11 reproduce the table only with the magnitude |R_f|",
+    ),
+    Claim(
+        "B7, Table A: C_alpha = Delta P_f/Delta alpha = 9.48 kgf/m^2 per degree, from the experiment of Chapter 5",
+        rows=("appB.C_alpha.table5_1",),
+        why="the median slope of fan pressure on blade angle over Table 5.1's twelve heights is 8.8",
+    ),
+    Claim(
+        "B1, B11: the static gain of Delta P_c/Delta alpha is K_C = C_alpha (R_s + R_L + R_f)/R_f = 21.2",
+        rows=("appB.K_C.table5_1",),
+        errata="errata-appB-kc-static",
+        why="Table 5.1's cushion-pressure slope is 9.0; a gain of 2.2 times the fan's is more than a passive duct "
+        "fed by the fan can give",
+    ),
+    Claim(
+        "B11: the first-order model from Table A is 21.2(0.0053 s + 1)/(0.0019 s + 1)",
+        rows=("appB.eq_B11.gain", "appB.eq_B11.num_tau", "appB.eq_B11.den_tau", "appB.eq_B11.num_tau_as_printed"),
+        errata="errata-appB-b11",
+        why="the numbers follow from Table A with tau_C1 = v_1 tau_C; B11's printed symbols v_1 tau_C1 would give "
+        "0.0067 s",
+    ),
+    Claim(
+        "B12: the second-order model from Table A has the s^2 coefficient 7 x 10^-6 s^2",
+        rows=("appB.eq_B12.s2",),
+        why="4 tau_C^2/pi^2 with tau_C = 0.0042 s",
+    ),
+    Claim(
+        "§2.2.1: the time lags of these models are under-estimated against the experiment",
+        rows=("appB.time_lag.simple_ratio",),
+        section="appb-time-lags",
+        why="B11 and B12 are leads with no lag at all; the simple lumped model's tau_S = 1.9 ms is 47 times shorter "
+        "than the identified response",
+    ),
+)
+
+#: The rows a reader should remember: the printed models, the static gain against Table 5.1, the lag.
+KEY_ROWS: tuple[str, ...] = (
+    "appB.eq_B11.gain",
+    "appB.eq_B11.num_tau",
+    "appB.eq_B11.den_tau",
+    "appB.C_alpha.table5_1",
+    "appB.K_C.table5_1",
+    row_id("tau_S", MODEL_COLUMN),
+    "appB.time_lag.simple_ratio",
+)

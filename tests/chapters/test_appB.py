@@ -89,3 +89,29 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_table_a_rows_are_every_entry_and_the_si_reading() -> None:
+    assert set(appB.TABLE_A_ROWS) == set(appB.table_a_check(INPUTS).index) | {"appB.tA.tau_S_SI.1.78"}
+    assert set(appB.TABLE_A_ROWS) <= set(appB.LEDGER.ids())
+
+
+def test_the_line_is_short_at_heave_frequencies() -> None:
+    line = appB.line_at_heave_frequencies(INPUTS)
+    assert line["omega tau_C"] == pytest.approx(25 * 0.0042)
+    assert line["B12 resonance (rad/s)"] == pytest.approx(3.14159265 / (2 * 0.0042))
+    assert 1.0 < line["|B1| / K_C"] < 1.01  # a lead, within 1 % of the static gain
+    assert appB.line_at_heave_frequencies(INPUTS, omega=1e-3)["|B1| / K_C"] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_compliant_walls_match_the_identified_lag() -> None:
+    from hoverlib.craft import lumped_parameter as lp
+
+    t = appB.compliant_walls(INPUTS)
+    rigid, matched = t["rigid walls"], t["matching the identified lag"]
+    assert matched["tau_S (ms)"] == pytest.approx(1e3 * lp.identified_rise_time())
+    assert rigid["tau_S (ms)"] == pytest.approx(1e3 * appB.rebuild_entry(INPUTS, "tau_S", "1.78")[0])
+    assert rigid["c (m/s)"] == pytest.approx(343.3, abs=0.1)
+    assert matched["beta_e (kPa)"] == pytest.approx(rigid["beta_e (kPa)"] / appB.time_lag_table(INPUTS).iloc[0, 1])
+    # the simple lumped model's resistance is Appendix A's R_h within 1 %
+    assert rigid["R_L1 g (Pa s/m³)"] == pytest.approx(rigid["R_h of Appendix A (Pa s/m³)"], rel=0.01)
