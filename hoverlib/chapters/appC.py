@@ -27,11 +27,13 @@ from scipy.stats import linregress
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft.heave.waves import FT_M
 from hoverlib.ledger import Chapter
-from hoverlib.thesis import constants, data
+from hoverlib.ledger.claims import Claim
+from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = ["Inputs", "LEDGER", "compare", "wave_factor_table", "lift_at", "static_stiffness", "static_wn",
-           "static_table", "local_static_wn"]  # fmt: skip
+           "static_table", "local_static_wn", "stiffness_table", "locked_cushion_lag",
+           "CLAIMS", "KEY_ROWS"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -138,3 +140,99 @@ def local_static_wn(inputs: Inputs) -> pd.DataFrame:
 
 LEDGER.register("appC.static_stiffness", lambda inputs: static_stiffness(inputs)[0])
 LEDGER.register("appC.static_wn", lambda inputs: static_wn(inputs)[0])
+
+
+def _pair_7_10() -> np.ndarray:
+    """The complex pair of Eq 7.10, ``s^2 + 9.6 s + 576``: its characteristic equation over the real pole."""
+    pair, rem = np.polydiv(models.C_7_10, [1.0, 1000.0])
+    if np.max(np.abs(rem)) > 1e-6:
+        raise ValueError("Eq 7.10 has no factor s + 1000")
+    return pair
+
+
+def stiffness_table(inputs: Inputs) -> pd.DataFrame:
+    """Heave stiffness ``k = m omega_n^2`` (kN/m) and ``omega_n`` (rad/s): Table 5.1's against the identified pairs.
+
+    Rows: the static stiffness at ``static_blade_angle_deg`` (:func:`static_stiffness`),
+    the pair of Eq 7.10 (``s^2 + 9.6 s + 576``) and Eq 7.11 (``s^2 + 10.92 s + 676``),
+    each with the mass ``craft_mass_kg``. Columns ``k (kN/m)``, ``omega_n (rad/s)`` and
+    ``k / static``.
+    """
+    m = inputs.craft_mass_kg
+    k_static = static_stiffness(inputs)[0]
+    rows = {
+        f"static, Table 5.1 at {inputs.static_blade_angle_deg:g}°": k_static,
+        "Eq 7.10's pair (9.6, 576)": m * float(_pair_7_10()[2]),
+        "Eq 7.11 (10.92, 676)": m * float(models.C_7_11[2]),
+    }
+    out = pd.DataFrame({"k (kN/m)": {k: v / 1e3 for k, v in rows.items()}})
+    out["omega_n (rad/s)"] = np.sqrt(1e3 * out["k (kN/m)"] / m)
+    out["k / static"] = out["k (kN/m)"] / (k_static / 1e3)
+    return out
+
+
+def locked_cushion_lag(real_poles: tuple[float, ...] = (200.0, 1000.0)) -> pd.DataFrame:
+    """The cushion's own lag with the craft held: ``Delta P_c / Delta alpha = q_alpha C_B / (s - C_B R)`` (F.1 terms).
+
+    The pole ``C_B R`` of the locked cushion (:func:`hoverlib.craft.compressible_heave.blade_angle_channel`)
+    is minus the ``s^2`` coefficient of the monic characteristic equation, ``p + 9.6``
+    for Eq 7.10's ``(s + p)(s^2 + 9.6 s + 576)``. For each real pole ``p`` (default: the
+    thesis's 1000 rad/s and 200 rad/s, the slowest the 10 ft-wave records fit about as well):
+    ``-C_B R`` (rad/s) and the time constant ``1/(-C_B R)`` (ms).
+
+    Raises
+    ------
+    ValueError
+        for a real pole that is not positive and finite.
+    """
+    a = float(_pair_7_10()[1])
+    rows = {}
+    for p in real_poles:
+        if not (math.isfinite(p) and p > 0):
+            raise ValueError(f"a real pole p of (s + p) must be positive and finite, got {p!r}")
+        rows[f"p = {p:g} rad/s"] = {"-C_B R (rad/s)": p + a, "time constant (ms)": 1e3 / (p + a)}
+    return pd.DataFrame(rows).T
+
+
+#: The claims of Appendix C, with the rows or the errata entry that judge each.
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "C1-C26: the heave transfer function Delta h/Delta h_w follows from the cushion's mass balance with a "
+        "Bernoulli inflow, an orifice leakage and adiabatic compression",
+        verdict="misprint",
+        errata="errata-appC-misprints",
+        why="repeated step by step with sympy, the chain reaches the right structure; C13, C15-C18, C21, C23-C25 "
+        "and C26's s^2 term (printed squared) are misprinted",
+    ),
+    Claim(
+        "Notation, C14: L is the cushion length",
+        verdict="ambiguous",
+        errata="errata-appC-perimeter",
+        why="the leakage gap runs round the skirt, and the static gain is 1 in the long-wave limit only if L is the "
+        "perimeter",
+    ),
+    Claim(
+        "C26 is very similar to that given in ref. (26), the model Appendix F modifies",
+        verdict="rebuilt only",
+        section="appc-c26-f1",
+        why="the derived C26 is Eq F.1 exactly in the long-wave limit (sympy: the difference is 0)",
+    ),
+    Claim(
+        "C15-C20: the waves enter through C_hw1 (leakage gap) and C_hw2 (cushion volume); F.1 and Eq 7.9 take "
+        "their long-wave limits",
+        rows=("appC.C_hw1_ratio.10ft", "appC.C_hw2_ratio.10ft", "appC.C_hw1_ratio.3_3ft", "appC.C_hw2_ratio.3_3ft"),
+        section="appc-wave-factors",
+        why="the 1.435 m cushion spans half a 10 ft wave: the factors are 0.48 and 0.67 of their limits there, and "
+        "negative over the 3.3 ft waves",
+    ),
+)
+
+#: The rows a reader should remember: the wave factors over the arm's waves, the static stiffness.
+KEY_ROWS: tuple[str, ...] = (
+    "appC.C_hw1_ratio.10ft",
+    "appC.C_hw2_ratio.10ft",
+    "appC.C_hw1_ratio.3_3ft",
+    "appC.C_hw2_ratio.3_3ft",
+    "appC.static_stiffness",
+    "appC.static_wn",
+)

@@ -18,6 +18,8 @@ hence Eq 7.9) is the derived C26 in the long-wave limit with
 :func:`physical_parameters` maps a printed characteristic equation (Eq 7.10)
 back onto ``C_B, R, G`` and :func:`cushion_volume` turns ``C_B`` into a volume.
 :func:`froude_exponents` does §2.3.1's scaling argument by dimensional analysis.
+:func:`blade_angle_channel` adds the control input that Appendix C leaves out, a blade
+angle that shifts the fan characteristic, and gives its transfer functions.
 """
 
 from __future__ import annotations
@@ -45,6 +47,7 @@ __all__ = [
     "cushion_volume",
     "adiabatic_stiffness",
     "froude_exponents",
+    "blade_angle_channel",
 ]
 
 _names = (
@@ -352,3 +355,56 @@ def froude_exponents(atmosphere_scaled: bool = False) -> dict[str, sp.Rational]:
     # going from full scale down to the model multiplies C_B by n^-(exponent)
     error = -(actual - required)
     return {"required": required, "actual": actual, "error": error}
+
+
+@cache
+def blade_angle_channel() -> dict[str, object]:
+    """The control channel of the heave model: a blade angle that shifts the fan characteristic C5.
+
+    Appendix C's derivation has the waves as its only input. A change of blade
+    angle moves the fan characteristic at fixed flow by ``C_alpha`` per unit angle
+    (Eq B7's ``Delta P_f / Delta alpha``), so C6 becomes
+    ``Delta P_L = C_PL Delta Q_i + C_alpha Delta alpha`` and C9
+    ``Delta Q_i = (Delta P_c - C_alpha Delta alpha)/(C_PL - C_qi)``. The mass balance is
+    otherwise that of :func:`derive`.
+
+    Returns
+    -------
+    dict
+        ``"heave"``: ``Delta h / Delta alpha`` (free craft, no waves); ``"locked"``:
+        ``Delta P_c / Delta alpha`` with the craft held (``Delta h = Delta h_w = 0``);
+        ``"heave_f1"``, ``"locked_f1"``: the same in Eq F.1's parameters with
+        ``q_alpha = C_alpha / (C_qi - C_PL)``, the inflow per unit angle,
+        ``q_alpha / (m/(C_B A_e) s^3 - m R/A_e s^2 + A_e s + G)`` and
+        ``q_alpha C_B / (s - C_B R)``; ``"same_denominator"``: whether ``"heave"``
+        has the denominator of C26 (the characteristic equation is the plant's, whichever
+        the input); ``"difference"``: ``"heave"`` and ``"locked"`` minus their F.1 forms
+        with :func:`f1_from_c26`'s substitutions, simplified (both 0).
+    """
+    d = derive()
+    s, m, A_e, rho, V_c = (_S[k] for k in ("s", "m", "A_e", "rho", "V_c"))
+    C_PL, C_qi, C_Pc, C_o, V_o, L = (_S[k] for k in ("C_PL", "C_qi", "C_Pc", "C_o", "V_o", "L"))
+    C_B, R, G = (_S[k] for k in ("C_B", "R", "G"))
+    c_alpha, q_alpha = sp.symbols("C_alpha q_alpha", positive=True)
+    dPc, dh, dhw, dalpha = sp.symbols("DeltaP_c Deltah Deltah_w Deltaalpha")
+    balance = (d.mass_balance - c_alpha * dalpha / (C_PL - C_qi)).subs(dhw, 0)
+    sol = sp.solve([balance, sp.Eq(A_e * dPc, m * s**2 * dh)], [dPc, dh], dict=True)[0]
+    heave = sp.simplify(sol[dh] / dalpha)
+    locked = sp.simplify(sp.solve(balance.subs(dh, 0), dPc)[0] / dalpha)
+    heave_f1 = q_alpha / (m / (C_B * A_e) * s**3 - m * R / A_e * s**2 + A_e * s + G)
+    locked_f1 = q_alpha * C_B / (s - C_B * R)
+    subs = {C_B: d.c_squared * rho / V_c, R: 1 / (C_PL - C_qi) - C_Pc, G: C_o * V_o * L}
+    subs[q_alpha] = c_alpha / (C_qi - C_PL)
+    c26_den = sp.fraction(sp.together(d.transfer_function))[1]
+    heave_den = sp.fraction(sp.together(heave))[1]
+    return {
+        "heave": heave,
+        "locked": locked,
+        "heave_f1": heave_f1,
+        "locked_f1": locked_f1,
+        "same_denominator": sp.simplify(sp.cancel(heave_den / c26_den)).free_symbols.isdisjoint({s}),
+        "difference": (
+            sp.simplify(sp.together(heave - heave_f1.subs(subs))),
+            sp.simplify(sp.together(locked - locked_f1.subs(subs))),
+        ),
+    }

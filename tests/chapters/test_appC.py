@@ -56,3 +56,21 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_stiffness_table_is_the_mass_times_the_printed_pairs() -> None:
+    t = appC.stiffness_table(INPUTS)
+    assert t["k (kN/m)"].iloc[0] == pytest.approx(appC.static_stiffness(INPUTS)[0] / 1e3)
+    assert t["omega_n (rad/s)"].iloc[1] == pytest.approx(24.0) and t["omega_n (rad/s)"].iloc[2] == pytest.approx(26.0)
+    assert t["omega_n (rad/s)"].iloc[0] == pytest.approx(appC.static_wn(INPUTS)[0])
+    assert 1.4 < t["k / static"].iloc[1] < t["k / static"].iloc[2] < 1.8
+    heavy = appC.stiffness_table(INPUTS.replace(craft_mass_kg=2 * INPUTS.craft_mass_kg))
+    assert heavy["k (kN/m)"].iloc[1] == pytest.approx(2 * t["k (kN/m)"].iloc[1])
+
+
+def test_locked_cushion_lag_is_the_s2_coefficient() -> None:
+    t = appC.locked_cushion_lag()
+    assert t["-C_B R (rad/s)"].iloc[1] == pytest.approx(1009.6)
+    assert t["time constant (ms)"].iloc[0] == pytest.approx(1e3 / 209.6)
+    with pytest.raises(ValueError, match="positive and finite"):
+        appC.locked_cushion_lag((0.0,))

@@ -27,6 +27,20 @@ def test_misprints_are_found_where_the_errata_say() -> None:
     assert set(m.index[~m["agree"]]) == {"C13", "C23", "C15-C17", "C26, s^2"}
 
 
+def test_the_blade_angle_channel_has_the_plants_poles_and_the_cushions_fill_time() -> None:
+    ch = chv.blade_angle_channel()
+    assert ch["same_denominator"] is True
+    assert ch["difference"] == (0, 0)
+    # numerically: with Eq 7.10's C_B, R, G the channel's poles are Eq 7.10's, and the held cushion's pole is C_B R
+    p = chv.physical_parameters(models.C_7_10, 1.039, 69.4)
+    S = chv.SYMBOLS
+    vals = {S["C_B"]: p.C_B, S["R"]: p.R, S["G"]: p.G, S["A_e"]: 1.039, S["m"]: 69.4}
+    den = sp.Poly(sp.fraction(sp.together(ch["heave_f1"].subs(vals)))[1], S["s"]).all_coeffs()
+    np.testing.assert_allclose(np.array(den, dtype=float) / float(den[0]), models.C_7_10, rtol=1e-9)
+    locked_den = sp.Poly(sp.fraction(sp.together(ch["locked_f1"].subs(vals)))[1], S["s"]).all_coeffs()
+    assert float(locked_den[1] / locked_den[0]) == pytest.approx(models.C_7_10[1], rel=1e-12)  # -C_B R = p + 9.6
+
+
 def test_physical_parameters_invert_eq_7_9() -> None:
     p = chv.physical_parameters(models.C_7_10, 1.039, 69.4)
     den = [1.0, -p.C_B * p.R, p.C_B * 1.039**2 / 69.4, p.C_B * 1.039 * p.G / 69.4]
