@@ -28,16 +28,18 @@ import math
 from dataclasses import dataclass
 from typing import ClassVar
 
+import numpy as np
 import pandas as pd
 
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import static
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = ["Inputs", "LEDGER", "compare", "P_C_PA", "parameters_7_10", "volumes", "leakage_parameter",
-           "readings_table"]  # fmt: skip
+           "readings_table", "flat_plate_limit", "POLE_ROW", "CLAIMS", "KEY_ROWS"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -132,4 +134,80 @@ LEDGER.register(
     lambda inputs: chv.adiabatic_stiffness(
         volumes(inputs)["geometric: A_e x 8.89 cm"], P_C_PA, _p_atm(), constants.get("gamma")
     ),
+)
+
+
+def flat_plate_limit(inputs: Inputs) -> pd.DataFrame:
+    """Eq 7.10's complex pair against F.1 with an incompressible cushion (``C_B`` infinite), the flat plate.
+
+    As ``C_B`` grows, F.1's real pole ``-C_B R`` goes to infinity and its pair tends to
+    ``m s^2 + A_e^2/(-R) s + A_e G/(-R)``: the flat plate, whose coefficients depend
+    on ``R`` and ``G`` only. With Eq 7.10's ``R`` and ``G`` (``A_e`` measured, F.1 form)
+    the columns ``Eq 7.10`` (``9.6``, ``576``) and ``flat plate`` give the ``s`` and
+    constant coefficients of the monic pair, and ``ratio``: the pair is the flat plate
+    to first order in ``1/p``.
+    """
+    p = parameters_7_10(inputs)
+    pair, _ = np.polydiv(models.C_7_10, [1.0, 1000.0])
+    flat = (p.area_m2**2 / (-p.R * p.mass_kg), p.area_m2 * p.G / (-p.R * p.mass_kg))
+    out = pd.DataFrame(
+        {"Eq 7.10": [float(pair[1]), float(pair[2])], "flat plate": list(flat)},
+        index=["s coefficient 2 zeta omega_n (1/s)", "constant omega_n^2 (1/s^2)"],
+    )
+    out["ratio"] = out["Eq 7.10"] / out["flat plate"]
+    return out
+
+
+#: Chapter 7's row that judges the real pole of Eq 7.10 (a claim of this page, judged there).
+POLE_ROW = "ch7.eq7_10.fig7_7a.pole_real"
+
+#: The claims of Appendix F (and of §7.1.3 about F.1), with the rows or the errata entry that judge each.
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "F.1: ref. (26)'s heave model without its pitching, with C_B = (P_c + P_A) gamma/V_c the adiabatic "
+        "stiffness, A_e the cushion area, m the mass, G the leakage parameter and R the fan conductance",
+        verdict="ambiguous",
+        errata="errata-appF-notation",
+        why="a line of the notation is lost; by Appendix C, R is the fan conductance less the leakage outflow's "
+        "pressure sensitivity, and negative",
+    ),
+    Claim(
+        "Eq 7.9 (Chapter 7) is F.1 multiplied through by C_B A_e/m",
+        verdict="misprint",
+        errata="errata-eq-7-9-ae",
+        why="Eq 7.9's s term prints C_B A_e/m where F.1 gives C_B A_e^2/m; numerically slight (A_e = 1.039 m^2)",
+    ),
+    Claim(
+        "§7.1.3: the pole s = -1000 of Eq 7.10 is the compressibility effect of the cushion, and has no "
+        "significant effect",
+        verdict="not identifiable",
+        errata="errata-eq-7-10-pole-1000",
+        why="structurally right: with C_B infinite F.1 is the flat plate, whose pair is Eq 7.10's to first order; "
+        "but the 10 ft-wave records do not fix the pole, judged by Chapter 7's rows",
+    ),
+    Claim(
+        "F.1's C_B is the adiabatic stiffness of the cushion volume V_c",
+        rows=("appF.V_c.measured_area", "appF.V_c.geometric", "appF.V_c.geometric_plus_loop"),
+        section="appf-volume",
+        why="Eq 7.10 implies 0.22 m^3, 2.4 times the cushion and within 2 % of cushion plus plenum and loop; but the "
+        "volume scales as 1/(576 + 9.6 p), and the real pole p is not determined",
+    ),
+    Claim(
+        "F.1's G is the heave-dependent leakage parameter",
+        rows=("appF.eq7_10.G", "appF.G_orifice"),
+        section="appf-g-r",
+        why="Eq 7.10's G, 59 m^2/s, is 0.4 times the orifice model's over the perimeter (142) and 1.2 times over "
+        "the cushion length",
+    ),
+)
+
+#: The rows a reader should remember: C_B, R, G of Eq 7.10 and the volumes they imply.
+KEY_ROWS: tuple[str, ...] = (
+    "appF.eq7_10.C_B",
+    "appF.eq7_10.R",
+    "appF.eq7_10.G",
+    "appF.V_c.measured_area",
+    "appF.V_c.geometric",
+    "appF.V_c.geometric_plus_loop",
+    "appF.G_orifice",
 )

@@ -61,3 +61,20 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_eq_7_10s_pair_is_the_flat_plate_to_first_order() -> None:
+    t = appF.flat_plate_limit(INPUTS)
+    assert list(t["Eq 7.10"]) == pytest.approx([9.6, 576.0])
+    # the constant's ratio is exactly (p + 9.6)/p: b = C_B A_e G/(m p) and -C_B R = p + 9.6
+    assert t["ratio"].iloc[1] == pytest.approx(1009.6 / 1000.0, rel=1e-12)
+    assert abs(t["ratio"].iloc[0] - 1) < 0.06
+
+
+def test_the_pole_claim_carries_chapter_7s_verdict() -> None:
+    """§7.1.3's far pole is judged by Chapter 7's rows; the claim on this page states that status."""
+    from hoverlib.chapters import ch7
+
+    card, _ = ch7.LEDGER.card([appF.POLE_ROW])
+    claim = next(c for c in appF.CLAIMS if c.errata == "errata-eq-7-10-pole-1000")
+    assert claim.verdict == card["status"].iloc[0]
