@@ -18,8 +18,10 @@ repeated real roots (D.21), complex pairs (D.25, D.27). The library holds the ro
 * :func:`live_errors`: the routes the benchmark times (``benchmarks/bench_lti.py``), against
   the same reference.
 
-Appendix D prints a method and no numbers, so nothing here is a ledger row. The one input
-a reader may change is the sampling interval of the Eq 7.1 grids, ``conditioning_dt``
+Appendix D prints a method and no numbers, so nothing here is a ledger row: its claims
+(:data:`CLAIMS`) carry verdicts argued on the page, and its key results
+(:func:`key_results`) are the page's own checks of the methods. The one input a reader
+may change is the sampling interval of the Eq 7.1 grids, ``conditioning_dt``
 (:class:`Inputs`).
 """
 
@@ -38,6 +40,7 @@ import scipy.signal
 
 from hoverlib import lti
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults, claims_table
 from hoverlib.ledger.report import fmt_bound
 from hoverlib.lti import reference
 from hoverlib.lti.fractions import PartialFractions
@@ -61,6 +64,11 @@ __all__ = [
     "ill_conditioned_errors",
     "hold_table",
     "live_errors",
+    "CLAIMS",
+    "KEY_ROWS",
+    "claims",
+    "key_results_table",
+    "key_results",
 ]
 
 
@@ -140,18 +148,20 @@ class PoleCaseResponses:
                              for name, r in self.responses.items()}).T  # fmt: skip
 
     def plot(self, shown: tuple[str, ...] = SHOWN):
-        """The responses of the cases ``shown`` (six panels, two rows), every route on each; returns the axes."""
+        """The responses of the cases ``shown`` (three rows of two panels), every route on each; returns the axes."""
         import matplotlib.pyplot as plt
 
-        fig, axes = plt.subplots(2, 3, figsize=(11, 6), layout="constrained")
+        fig, axes = plt.subplots(3, 2, figsize=(7, 7), layout="constrained")
         styles = {"ILT": dict(lw=2.5, alpha=0.5), "Runge-Kutta": dict(ls="", marker="o", ms=3, markevery=20),
                   "ZOH exact": dict(ls="--", lw=1.2), "python-control": dict(ls=":", lw=1.5, color="k")}  # fmt: skip
         for ax, name in zip(axes.flat, shown, strict=False):
             for label, y in self.responses[name].items():
                 ax.plot(self.t[name], y, label=label, **styles[label])
             ax.set_title(name, fontsize=10)
+        for ax in axes[-1]:
             ax.set_xlabel("time t (s)")
-            ax.set_ylabel("step response y (per unit input)")
+        for ax in axes[:, 0]:
+            ax.set_ylabel("step response y")
         axes[0, 0].legend(fontsize=8)
         return axes
 
@@ -243,18 +253,23 @@ def ill_conditioned_errors(inputs: Inputs) -> dict[str, float]:
 def hold_table() -> pd.DataFrame:
     """The flat plate (Eq 7.11, unit static gain) driven by a sine plus a square wave at 1 ms: the holds compared.
 
-    zoh against foh (different input models), and each against python-control's route for
-    the same hold; Runge-Kutta with the linear hold against the exact foh.
+    zoh against foh (different input models), and zoh against foh delayed by half a
+    sample (a staircase through the samples is, at low frequencies, the sampled signal
+    delayed by ``dt/2``: the mechanism of their difference); each hold against
+    python-control's route for the same hold; Runge-Kutta with the linear hold against the
+    exact foh.
     """
     g = control.tf([676.0], models.C_7_11)
     t = np.arange(0, 2, 1e-3)
     u = np.sin(2 * np.pi * 1.5 * t) + 0.3 * np.sign(np.sin(2 * np.pi * 0.4 * t))
     y_zoh, y_foh = lti.simulate(g, t, u, "zoh"), lti.simulate(g, t, u, "foh")
+    y_foh_late = lti.simulate(g, t, np.interp(t - 0.5e-3, t, u, left=0.0), "foh")
     pc_foh = control.forced_response(g, t, u).outputs
     pc_zoh = control.forced_response(control.sample_system(control.ss(g), 1e-3, "zoh"), t, u).outputs
     rk = lti.simulate(g, t[:400], u[:400], "foh", method="rk")
     return pd.DataFrame([
         ("zoh vs foh (different input models)", fmt_bound(lti.relative_error(y_zoh, y_foh))),
+        ("zoh vs foh of the input delayed by dt/2", fmt_bound(lti.relative_error(y_zoh, y_foh_late))),
         ("foh vs control.forced_response (both linear hold)", fmt_bound(lti.relative_error(y_foh, pc_foh))),
         ("zoh vs control.sample_system(zoh) + forced_response", fmt_bound(lti.relative_error(y_zoh, pc_zoh))),
         ("rk, hold='foh' vs foh", fmt_bound(lti.relative_error(rk, y_foh[:400]), 1e-9)),
@@ -276,3 +291,116 @@ def live_errors(inputs: Inputs) -> dict[str, float]:
     }
     ref = eq_7_1_reference(inputs)
     return {k: lti.relative_error(y, ref) for k, y in live.items()}
+
+
+# --------------------------------------------------------------------------- claims and key results
+
+#: The claims of Appendix D (and of §3.2.3 about it). Appendix D prints no number, so each verdict is argued
+#: in the errata entry or the section of the page it names.
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "§D.1.1, Eq D.9: every proper rational transfer function is realised by the companion form D.9 "
+        "(after Chen)",
+        verdict="rebuilt only",
+        section="appd-realisation",
+        why="D.9 built as printed is python-control's realisation transposed with its states reversed, exactly",
+    ),
+    Claim(
+        "Eqs D.6-D.8: the state variables of D.6 and their derivatives lead to D.9",
+        verdict="misprint",
+        errata="errata-eq-d-7-dots",
+        why="D.7 dots its left sides and the last term of D.8 is left underived (errata); D.9 itself is right",
+    ),
+    Claim(
+        "§D.1.2: Runge-Kutta with an automatically changed step integrates D.9; the impulse response is the "
+        "time derivative of the step response",
+        verdict="rebuilt only",
+        section="appd-pole-cases",
+        why="adaptive Runge-Kutta (DOP853) on D.9 agrees with python-control to 1e-9 on every pole case",
+    ),
+    Claim(
+        "§D.1.2, Eq D.11: in the case of an improper transfer function (D.1), the step response adds d'u",
+        verdict="misprint",
+        errata="errata-eq-d-11-improper",
+        why="D.1 is proper (biproper), not improper; an improper transfer function has no realisation of form D.2",
+    ),
+    Claim(
+        "§D.1.5, Eqs D.18-D.21: a repeated real root contributes a polynomial in t times its exponential",
+        verdict="misprint",
+        errata="errata-eq-d-18-indices",
+        why="the distinct roots are numbered two ways; with one numbering the double and triple roots agree with "
+        "python-control to 1e-9",
+    ),
+    Claim(
+        "§D.1.6, Eqs D.22-D.27: a complex pair inverts to a cosine term (D.25) or, when A_1 = 0, a sine term (D.27)",
+        verdict="misprint",
+        errata="errata-eq-d-25-complex-pair",
+        why="a general pair needs both terms; with D.25 alone the step response of Eq 7.1 is 43 % out",
+    ),
+    Claim(
+        "§3.2.3: Runge-Kutta is a long and expensive process, which the ILT speeds up",
+        verdict="rebuilt only",
+        section="appd-speed",
+        why="measured: for Eq 7.1 the ILT is about two orders of magnitude faster than adaptive Runge-Kutta",
+    ),
+    Claim(
+        "§3.2.3: with random input signals the Runge-Kutta subroutine must be used",
+        verdict="not reproduced",
+        section="appd-holds",
+        why="a sampled input has no Laplace transform, but with its hold stated (zoh or foh) an exact "
+        "discretisation is exact to rounding, and about 100 times faster than forced_response",
+    ),
+)
+
+#: Appendix D prints no numbers, so the page has no ledger rows; its key results are :func:`key_results_table`.
+KEY_ROWS: tuple[str, ...] = ()
+
+
+def claims(inputs: Inputs | None = None) -> ClaimsTable:
+    """The page's claims-and-verdicts table (:func:`~hoverlib.ledger.claims.claims_table`): every verdict in prose.
+
+    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row.
+    """
+    return claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
+
+
+def key_results_table(inputs: Inputs) -> pd.DataFrame:
+    """The page's own checks of Appendix D's methods: ``result`` (index), ``value`` and ``where`` (the section)."""
+    pf = lti.partial_fractions(models.G_alpha(), "step")
+    t = np.linspace(0, 1, 10001)
+    cases = pole_case_responses()
+    worst = max(lti.relative_error(y, r["python-control"]) for r in cases.responses.values()
+                for label, y in r.items() if label != "python-control")  # fmt: skip
+    hold = hold_table().set_index("comparison (Eq 7.11, dt = 1 ms)")["relative error"]
+    pc = control.ss(models.G_alpha())
+    S = lti.companion(models.G_alpha())
+    J = np.eye(S.A.shape[0])[::-1]
+    same = np.array_equal(S.A, J @ pc.A.T @ J) and np.array_equal(S.B, J @ pc.C.T) and np.array_equal(S.C, pc.B.T @ J)
+    rows = [
+        ("Eq D.9 for Eq 7.1 against python-control's realisation", "transposed and reversed, exactly" if same
+         else "differs", "D.1.1"),
+        ("ILT, Runge-Kutta and exact ZOH against python-control, nine models", fmt_bound(worst, 1e-9), "D.1.2-D.1.6"),
+        ("Eq 7.1's step response with Eq D.25 alone (sine parts dropped)",
+         f"{100 * lti.relative_error(pf.cosine_terms_only()(t), pf(t)):.0f} % out", "D.1.6"),
+        ("zoh against foh, the same samples (Eq 7.11, 1 ms)", hold.iloc[0], "§3.2.3"),
+        ("zoh against foh of the input delayed by half a sample", hold.iloc[1], "§3.2.3"),
+    ]  # fmt: skip
+    return pd.DataFrame(rows, columns=["result", "value", "where"]).set_index("result")
+
+
+def key_results(inputs: Inputs) -> KeyResults:
+    """The "Key results" box of the page: :func:`key_results_table` (the Scorecard holds no Appendix D row)."""
+    import html
+
+    table = key_results_table(inputs)
+    body = table.to_html(classes=["hoverlib-wide", "dataframe"], border=0, escape=True)
+    out = KeyResults(table)
+    out.hoverlib_html = (
+        '<div class="admonition hoverlib-key-results"><p class="admonition-title">Key results</p>'
+        f'<div class="hoverlib-scroll">{body}</div><p class="hoverlib-more">{html.escape(_NO_ROWS)}</p></div>'
+    )
+    return out
+
+
+_NO_ROWS = ("Appendix D prints no numbers, so the Scorecard holds no row of it: these are this page's own checks of "
+            "its methods, relative errors as bounds.")  # fmt: skip

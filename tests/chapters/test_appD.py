@@ -42,7 +42,7 @@ def test_every_route_agrees_with_python_control_on_every_pole_case() -> None:
         for label, y in r.items():
             assert lti.relative_error(y, r["python-control"]) < 1e-9, (name, label)
     assert (cases.table() == "< 1e-09").all().all()
-    assert cases.plot().shape == (2, 3)
+    assert cases.plot().shape == (3, 2)
 
 
 def test_conditioning_table_routes_are_accurate_and_the_ill_conditioned_ones_are_not() -> None:
@@ -55,6 +55,7 @@ def test_conditioning_table_routes_are_accurate_and_the_ill_conditioned_ones_are
 def test_hold_table_and_live_errors() -> None:
     tab = appD.hold_table()
     assert tab.iloc[0, 1] == "< 1e-02"  # zoh and foh are different input models
+    assert tab.iloc[1, 1] == "< 1e-04"  # ... that differ by half a sample of delay
     live = appD.live_errors(INPUTS)
     assert set(live) == {"ilt", "zoh", "foh", "rk (modal)", "rk (companion D.9)", "control.forced_response"}
     assert max(live.values()) < 1e-9
@@ -77,3 +78,13 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_claims_carry_prose_verdicts_and_the_key_results_are_checks() -> None:
+    t = appD.claims(INPUTS)
+    assert len(t) == len(appD.CLAIMS) and appD.KEY_ROWS == ()
+    assert all(c.verdict and not c.rows for c in appD.CLAIMS)
+    k = appD.key_results_table(INPUTS)
+    assert k.loc["Eq 7.1's step response with Eq D.25 alone (sine parts dropped)", "value"] == "43 % out"
+    assert k["value"].iloc[0] == "transposed and reversed, exactly"
+    assert "Scorecard holds no row" in appD.key_results(INPUTS)._repr_html_()
