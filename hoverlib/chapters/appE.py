@@ -26,6 +26,7 @@ from hoverlib.ident.experiment import random_binary_input
 from hoverlib.ident.parametrisation import Parametrisation
 from hoverlib.ident.search import minimize_powell_thesis
 from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults, claims_table
 from hoverlib.lti.factors import pole_error, siso_coefficients
 from hoverlib.thesis import models
 from hoverlib.thesis.parameters import Inputs as PageInputs
@@ -39,6 +40,11 @@ __all__ = [
     "page_monte_carlo",
     "powell_test_scaling",
     "powell_comparison",
+    "CLAIMS",
+    "KEY_ROWS",
+    "claims",
+    "key_results_table",
+    "key_results",
 ]
 
 
@@ -213,6 +219,11 @@ def powell_test_scaling(scales: Sequence[float] = (1e-3, 1.0, 1e3), x0: Sequence
         raise ValueError(f"scales must be a non-empty sequence of positive finite factors, got {scales!r}")
     if z0.shape != (2,) or not np.all(np.isfinite(z0)):
         raise ValueError(f"x0 must be two finite numbers, got {x0!r}")
+    return _scaling(tuple(float(v) for v in sc_arr), tuple(float(v) for v in z0)).copy()
+
+
+@functools.cache
+def _scaling(scales: tuple[float, ...], x0: tuple[float, ...]) -> pd.DataFrame:
     rows = []
     for test in ("powell1964", "printed"):
         for sc in scales:
@@ -257,7 +268,12 @@ def powell_comparison(methods: Sequence[str] = ("powell_thesis", "powell"), *, r
     """
     if isinstance(methods, str) or not len(methods) or any(m not in ("powell_thesis", "powell") for m in methods):
         raise ValueError(f"methods must be a non-empty sequence of 'powell_thesis' and 'powell', got {methods!r}")
-    rng = np.random.default_rng(rng)
+    return _comparison(tuple(methods), int(rng)).copy()
+
+
+@functools.cache
+def _comparison(methods: tuple[str, ...], seed: int) -> pd.DataFrame:
+    rng = np.random.default_rng(seed)
     rows = []
     q, _ = np.linalg.qr(rng.standard_normal((4, 4)))  # a seeded rotation
     A = q @ np.diag([1.0, 1e2, 1e3, 1e4]) @ q.T
@@ -353,3 +369,107 @@ def page_monte_carlo(inputs: Inputs) -> pd.DataFrame:
     return monte_carlo(systems, noise_levels=(0.01, 0.05), n_starts=4, methods=("powell", "dfp", "least_squares"),
                        rng=int(inputs.monte_carlo_seed), samples_per_level=5,
                        options={"powell": {"maxfev": budget}, "dfp": {"maxfev": budget}})  # fmt: skip
+
+
+# --------------------------------------------------------------------------- claims and key results
+
+#: The claims of Appendix E (and of §3.2.5-§3.2.6 about it). Appendix E prints no number, so each verdict is
+#: argued in the errata entry or the section of the page it names.
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "§3.2.5: Powell's method needs no derivatives of the minimised function, which makes it attractive for "
+        "the sum-of-squares cost J",
+        verdict="rebuilt only",
+        section="appe-comparison",
+        why="rebuilt as printed (minimize_powell_thesis), it reaches the same minimum as SciPy's Powell on four "
+        "problems, two of them surrogate identifications",
+    ),
+    Claim(
+        "Steps 1-5: the conjugate-direction procedure, with Step 3C's test for replacing a direction",
+        verdict="misprint",
+        errata="errata-appE-powell-test",
+        why="Step 3C drops the square of Powell's (1964) test, so its sides scale differently with J and it fails "
+        "on a rescaled cost; Steps 2A and 4B carry two index slips",
+    ),
+    Claim(
+        "§3.2.5: the advanced Coggins unidimensional search brackets the minimum in each search direction",
+        verdict="rebuilt only",
+        section="appe-procedure",
+        why="Davies-Swann-Campey bracketing, then Powell's quadratic interpolation: on a parabola it lands on the "
+        "minimum",
+    ),
+    Claim(
+        "Step 5: stop when every variable changes by less than the accuracy relative to itself",
+        verdict="ambiguous",
+        section="appe-implementation",
+        why="relative to z_i the test cannot end at a parameter near zero; the implementation divides by "
+        "max(|z_i|, 1)",
+    ),
+    Claim(
+        "§3.2.6: the Davidon-Fletcher-Powell algorithm is an alternative choice",
+        verdict="rebuilt only",
+        section="appe-monte-carlo",
+        why="on surrogate fits of Eq 7.1 from perturbed starts DFP, like Powell, creeps and uses up its budget; "
+        "least squares from the same starts does not",
+    ),
+)
+
+#: Appendix E prints no numbers, so the page has no ledger rows; its key results are :func:`key_results_table`.
+KEY_ROWS: tuple[str, ...] = ()
+
+
+def claims(inputs: Inputs | None = None) -> ClaimsTable:
+    """The page's claims-and-verdicts table (:func:`~hoverlib.ledger.claims.claims_table`): every verdict in prose.
+
+    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row.
+    """
+    return claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
+
+
+def key_results_table(inputs: Inputs) -> pd.DataFrame:
+    """The page's checks of Appendix E's procedure that do not move with a platform: ``result``, ``value``, ``where``.
+
+    Evaluation and stage counts are left out (they are chaotic); convergence within 200
+    stages and the final costs are not.
+    """
+    lam, _, _ = _line_search_demo()
+    sc = powell_test_scaling()
+    conv = sc.assign(ok=sc["stages"] < 200).groupby("test", sort=False)["ok"].agg(["sum", "size"])
+    cmp = powell_comparison()
+    costs = cmp.pivot(index="problem", columns="method", values="cost")
+    same = ((costs["powell_thesis"] - costs["powell"]).abs() <= 1e-3 * costs.abs().max(axis=1) + 1e-12).sum()
+    rows = [
+        ("Coggins line search on (λ − 3.7)² + 1 from 0", f"λ* = {lam:.6f}", "Steps 1-5"),
+        ("Step 3C with the square, Rosenbrock's J times 10⁻³, 1, 10³",
+         f"converges at {conv.loc['powell1964', 'sum']} of {conv.loc['powell1964', 'size']} scales", "Step 3C"),
+        ("Step 3C as printed, the same runs",
+         f"converges at {conv.loc['printed', 'sum']} of {conv.loc['printed', 'size']} scales", "Step 3C"),
+        ("Appendix E procedure and SciPy's Powell, the same problems",
+         f"the same minimum on {same} of {len(costs)}", "comparison"),
+    ]  # fmt: skip
+    return pd.DataFrame(rows, columns=["result", "value", "where"]).set_index("result")
+
+
+def _line_search_demo() -> tuple[float, float, int]:
+    """The Coggins line search of the page on ``(lambda - 3.7)^2 + 1`` from 0, first step 0.1."""
+    from hoverlib.ident.search import coggins_line_search
+
+    return coggins_line_search(lambda a: (a - 3.7) ** 2 + 1.0, 3.7**2 + 1.0, step=0.1)
+
+
+def key_results(inputs: Inputs) -> KeyResults:
+    """The "Key results" box of the page: :func:`key_results_table` (the Scorecard holds no Appendix E row)."""
+    import html
+
+    table = key_results_table(inputs)
+    body = table.to_html(classes=["hoverlib-wide", "dataframe"], border=0, escape=True)
+    out = KeyResults(table)
+    out.hoverlib_html = (
+        '<div class="admonition hoverlib-key-results"><p class="admonition-title">Key results</p>'
+        f'<div class="hoverlib-scroll">{body}</div><p class="hoverlib-more">{html.escape(_NO_ROWS)}</p></div>'
+    )
+    return out
+
+
+_NO_ROWS = ("Appendix E prints no numbers, so the Scorecard holds no row of it: these are this page's own checks "
+            "of its procedure (evaluation counts, which move with a platform's last bits, are left out).")  # fmt: skip

@@ -143,3 +143,20 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_claims_carry_prose_verdicts_and_the_key_results_are_robust_checks() -> None:
+    t = appE.claims(appE.Inputs.build())
+    assert len(t) == len(appE.CLAIMS) and appE.KEY_ROWS == ()
+    assert all(c.verdict and not c.rows for c in appE.CLAIMS)
+    k = appE.key_results_table(appE.Inputs.build())["value"]
+    assert list(k) == ["λ* = 3.700000", "converges at 3 of 3 scales", "converges at 1 of 3 scales",
+                       "the same minimum on 4 of 4"]
+    assert "Scorecard holds no row" in appE.key_results(appE.Inputs.build())._repr_html_()
+
+
+def test_the_studies_are_cached_but_return_fresh_frames() -> None:
+    a, b = appE.powell_test_scaling(), appE.powell_test_scaling([1e-3, 1.0, 1e3])
+    assert a.equals(b) and a is not b
+    a.loc[0, "nfev"] = -1
+    assert appE.powell_test_scaling().loc[0, "nfev"] != -1
