@@ -32,6 +32,7 @@ take as their first argument.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -40,13 +41,13 @@ import pandas as pd
 
 from hoverlib.craft import lumped_parameter as lp
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim
+from hoverlib.ledger.claims import Claim, ClaimsTable
 from hoverlib.thesis import data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
     "Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table", "eq_a5_exponent",
-    "lag_split", "CLAIMS", "KEY_ROWS", "TEN_TIMES_ROW",
+    "lag_split", "CLAIMS", "KEY_ROWS", "claims", "TEN_TIMES_ROW",
 ]  # fmt: skip
 
 
@@ -211,7 +212,7 @@ CLAIMS: tuple[Claim, ...] = (
         "A5: from the pressure-flow characteristics of the model, Delta P = P_f - P_c is proportional to Q",
         rows=("appA.eq_A5.exponent",),
         errata="errata-appA-a5",
-        why="over Table 5.1 the exponent of Q is 1.81 +- 0.11, not 1: R_h is a secant slope that depends on the "
+        why="over Table 5.1 the exponent of Q is 1.81 ± 0.11, not 1: R_h is a secant slope that depends on the "
         "operating point",
     ),
     Claim(
@@ -254,3 +255,17 @@ KEY_ROWS: tuple[str, ...] = (
     "appA.beta_el_required",
     "appA.eq_A5.exponent",
 )
+
+def claims(inputs: Inputs) -> ClaimsTable:
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``), its errata links at the built anchors.
+
+    Sphinx lower-cases the HTML id of a label (``errata-appX-...`` is ``#errata-appx-...`` on the
+    errata page), so the links to errata entries are lower-cased to match.
+    """
+    table = LEDGER.claims(CLAIMS, inputs)
+    table.hoverlib_html = _lower_errata_anchors(table.hoverlib_html)
+    return table
+
+
+def _lower_errata_anchors(html_text: str) -> str:
+    return re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"', html_text)

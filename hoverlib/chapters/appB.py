@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar
@@ -37,7 +38,7 @@ import pandas as pd
 from hoverlib.craft import transmission_line as tl
 from hoverlib.craft.lumped_parameter import identified_rise_time, rise_time, table_5_1_resistance
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim
+from hoverlib.ledger.claims import Claim, ClaimsTable
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 from hoverlib.thesis.rounding import half_unit, propagate, tolerance
@@ -65,10 +66,14 @@ __all__ = [
     "k_c_check",
     "time_lag_table",
     "TABLE_A_ROWS",
+    "WORKING_ROWS",
+    "TABLE_A_EXACT_ROWS",
+    "working_precision_table",
     "line_at_heave_frequencies",
     "compliant_walls",
     "CLAIMS",
     "KEY_ROWS",
+    "claims",
 ]
 
 @dataclass(frozen=True)
@@ -410,6 +415,32 @@ TABLE_A_ROWS: tuple[str, ...] = (
 )
 
 
+#: The Table A entries judged at the table's own working precision (``explained (working precision)``).
+WORKING_ROWS: tuple[str, ...] = (row_id("R_L1", "2.55"), row_id("K_S", "1.27"), row_id("Z_c", "2.55"))
+#: The Table A rows judged on the exact formula (every row but :data:`WORKING_ROWS`).
+TABLE_A_EXACT_ROWS: tuple[str, ...] = tuple(r for r in TABLE_A_ROWS if r not in WORKING_ROWS)
+
+
+def working_precision_table(inputs: Inputs) -> pd.DataFrame:
+    """The entries of :data:`WORKING_ROWS`: printed, the exact formula, the table's working precision, tolerance.
+
+    Indexed by entry and column (``R_L1, 2.55 kPa``); the numbers as text to four
+    figures, with the row's ``status`` (from the checked card).
+    """
+    card, _ = LEDGER.card(list(WORKING_ROWS), inputs)
+    rows = {}
+    for _, r in card.iterrows():
+        entry, col = r["id"].removeprefix("appB.tA.").rsplit(".", 2)[0], ".".join(r["id"].rsplit(".", 2)[1:])
+        rows[f"{entry}, {col} kPa"] = {
+            "printed": str(r["printed"]),
+            "exact formula": f"{r['rebuilt']:.4g}",
+            "working precision": f"{r['working']:.4g}",
+            "tolerance": f"± {r['tolerance']:.2g}",
+            "status": r["status"],
+        }
+    return pd.DataFrame(rows).T
+
+
 # --------------------------------------------------------------------------- the line at heave frequencies
 
 
@@ -529,5 +560,18 @@ KEY_ROWS: tuple[str, ...] = (
     "appB.C_alpha.table5_1",
     "appB.K_C.table5_1",
     row_id("tau_S", MODEL_COLUMN),
-    "appB.time_lag.simple_ratio",
 )
+
+def claims(inputs: Inputs) -> ClaimsTable:
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``), its errata links at the built anchors.
+
+    Sphinx lower-cases the HTML id of a label (``errata-appX-...`` is ``#errata-appx-...`` on the
+    errata page), so the links to errata entries are lower-cased to match.
+    """
+    table = LEDGER.claims(CLAIMS, inputs)
+    table.hoverlib_html = _lower_errata_anchors(table.hoverlib_html)
+    return table
+
+
+def _lower_errata_anchors(html_text: str) -> str:
+    return re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"', html_text)

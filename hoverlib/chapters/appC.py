@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -27,13 +28,13 @@ from scipy.stats import linregress
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft.heave.waves import FT_M
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim
+from hoverlib.ledger.claims import Claim, ClaimsTable
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = ["Inputs", "LEDGER", "compare", "wave_factor_table", "lift_at", "static_stiffness", "static_wn",
            "static_table", "local_static_wn", "stiffness_table", "locked_cushion_lag",
-           "CLAIMS", "KEY_ROWS"]  # fmt: skip
+           "CLAIMS", "KEY_ROWS", "claims"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -236,3 +237,17 @@ KEY_ROWS: tuple[str, ...] = (
     "appC.static_stiffness",
     "appC.static_wn",
 )
+
+def claims(inputs: Inputs) -> ClaimsTable:
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``), its errata links at the built anchors.
+
+    Sphinx lower-cases the HTML id of a label (``errata-appX-...`` is ``#errata-appx-...`` on the
+    errata page), so the links to errata entries are lower-cased to match.
+    """
+    table = LEDGER.claims(CLAIMS, inputs)
+    table.hoverlib_html = _lower_errata_anchors(table.hoverlib_html)
+    return table
+
+
+def _lower_errata_anchors(html_text: str) -> str:
+    return re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"', html_text)

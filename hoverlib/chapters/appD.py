@@ -28,6 +28,7 @@ may change is the sampling interval of the Eq 7.1 grids, ``conditioning_dt``
 from __future__ import annotations
 
 import functools
+import re
 import warnings
 from dataclasses import dataclass
 from typing import ClassVar
@@ -64,6 +65,7 @@ __all__ = [
     "ill_conditioned_errors",
     "hold_table",
     "live_errors",
+    "live_error_table",
     "CLAIMS",
     "KEY_ROWS",
     "claims",
@@ -293,6 +295,15 @@ def live_errors(inputs: Inputs) -> dict[str, float]:
     return {k: lti.relative_error(y, ref) for k, y in live.items()}
 
 
+def live_error_table(inputs: Inputs, recorded: dict[str, float]) -> pd.DataFrame:
+    """:func:`live_errors` as bounds (floor 1e-9) beside the errors a benchmark ``recorded`` (``{method: error}``)."""
+    live = live_errors(inputs)
+    return pd.DataFrame({
+        "relative error (live)": {k: fmt_bound(v, 1e-9) for k, v in live.items()},
+        "relative error (benchmark)": {k: f"{recorded[k]:.1e}" if k in recorded else "—" for k in live},
+    })  # fmt: skip
+
+
 # --------------------------------------------------------------------------- claims and key results
 
 #: The claims of Appendix D (and of §3.2.3 about it). Appendix D prints no number, so each verdict is argued
@@ -359,9 +370,14 @@ KEY_ROWS: tuple[str, ...] = ()
 def claims(inputs: Inputs | None = None) -> ClaimsTable:
     """The page's claims-and-verdicts table (:func:`~hoverlib.ledger.claims.claims_table`): every verdict in prose.
 
-    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row.
+    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row. The
+    links to errata entries are lower-cased, as Sphinx writes a label's HTML id.
     """
-    return claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
+    table = claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
+    # Sphinx lower-cases a label's HTML id: link the errata entries where the built page has them
+    table.hoverlib_html = re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"',
+                                 table.hoverlib_html)
+    return table
 
 
 def key_results_table(inputs: Inputs) -> pd.DataFrame:

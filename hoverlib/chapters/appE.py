@@ -11,6 +11,7 @@ so the Appendix E page shows them in cells excluded from nbval and
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -27,6 +28,7 @@ from hoverlib.ident.parametrisation import Parametrisation
 from hoverlib.ident.search import minimize_powell_thesis
 from hoverlib.ledger import Chapter
 from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults, claims_table
+from hoverlib.ledger.report import fmt_bound, fmt_count, fmt_sig
 from hoverlib.lti.factors import pole_error, siso_coefficients
 from hoverlib.thesis import models
 from hoverlib.thesis.parameters import Inputs as PageInputs
@@ -45,6 +47,11 @@ __all__ = [
     "claims",
     "key_results_table",
     "key_results",
+    "scaling_table",
+    "scaling_counts",
+    "comparison_table",
+    "comparison_counts",
+    "rosenbrock_paths",
 ]
 
 
@@ -421,9 +428,14 @@ KEY_ROWS: tuple[str, ...] = ()
 def claims(inputs: Inputs | None = None) -> ClaimsTable:
     """The page's claims-and-verdicts table (:func:`~hoverlib.ledger.claims.claims_table`): every verdict in prose.
 
-    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row.
+    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row. The
+    links to errata entries are lower-cased, as Sphinx writes a label's HTML id.
     """
-    return claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
+    table = claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
+    # Sphinx lower-cases a label's HTML id: link the errata entries where the built page has them
+    table.hoverlib_html = re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"',
+                                 table.hoverlib_html)
+    return table
 
 
 def key_results_table(inputs: Inputs) -> pd.DataFrame:
@@ -473,3 +485,46 @@ def key_results(inputs: Inputs) -> KeyResults:
 
 _NO_ROWS = ("Appendix E prints no numbers, so the Scorecard holds no row of it: these are this page's own checks "
             "of its procedure (evaluation counts, which move with a platform's last bits, are left out).")  # fmt: skip
+
+
+# --------------------------------------------------------------------------- the page's tables of the studies
+
+
+def scaling_table(sc: pd.DataFrame) -> pd.DataFrame:
+    """:func:`powell_test_scaling` as the page shows it: test, scale of J, converged (within 200 stages), distance."""
+    return pd.DataFrame({"test": sc["test"], "scale of J": sc["scale"].map(lambda v: f"{v:g}"),
+                         "converged": sc["stages"] < 200,
+                         "|z - z*|": sc["|x - x*|"].map(lambda v: fmt_bound(v, 1e-6))})  # fmt: skip
+
+
+def scaling_counts(sc: pd.DataFrame) -> pd.DataFrame:
+    """The chaotic counts of :func:`powell_test_scaling`: stages, directions replaced, evaluations (two figures)."""
+    return pd.DataFrame({"test": sc["test"], "scale of J": sc["scale"].map(lambda v: f"{v:g}"), "stages": sc["stages"],
+                         "directions replaced": sc["replaced"], "evaluations": sc["nfev"].map(fmt_count)})  # fmt: skip
+
+
+def comparison_table(cmp: pd.DataFrame) -> pd.DataFrame:
+    """:func:`powell_comparison` as the page shows it: final cost (4 figures) and error (2 figures), floored."""
+    return pd.DataFrame({"problem": cmp["problem"], "method": cmp["method"],
+                         "final cost": cmp["cost"].map(lambda v: fmt_sig(v, 4) if v > 1e-12 else "< 1e-12"),
+                         "error": cmp["error"].map(lambda v: fmt_sig(v, 2) if v > 1e-8 else "< 1e-8")})  # fmt: skip
+
+
+def comparison_counts(cmp: pd.DataFrame) -> pd.DataFrame:
+    """The chaotic evaluation counts of :func:`powell_comparison` (two figures)."""
+    return pd.DataFrame({"problem": cmp["problem"], "method": cmp["method"], "evaluations": cmp["nfev"].map(fmt_count)})
+
+
+def rosenbrock_paths(x0: Sequence[float] = (-1.2, 1.0)) -> dict[str, tuple[np.ndarray, Any]]:
+    """The Appendix E procedure and SciPy's Powell on Rosenbrock's function: ``{name: (points per stage, result)}``.
+
+    One point per stage (the ``callback`` of :func:`scipy.optimize.minimize`), the start first.
+    """
+    paths = {}
+    for name, meth in (("Appendix E procedure", minimize_powell_thesis), ("SciPy Powell", "Powell")):
+        pts = [np.asarray(x0, dtype=float)]
+        opts = {"xtol": 1e-8} | ({"ftol": 1e-12, "maxfev": 20000} if meth == "Powell" else {})
+        r = optimize.minimize(optimize.rosen, pts[0], method=meth, options=opts,
+                              callback=lambda xk, *a, pts=pts: pts.append(np.copy(getattr(xk, "x", xk))))  # fmt: skip
+        paths[name] = (np.array(pts), r)
+    return paths

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -34,12 +35,12 @@ import pandas as pd
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import static
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim
+from hoverlib.ledger.claims import Claim, ClaimsTable
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = ["Inputs", "LEDGER", "compare", "P_C_PA", "parameters_7_10", "volumes", "leakage_parameter",
-           "readings_table", "flat_plate_limit", "POLE_ROW", "CLAIMS", "KEY_ROWS"]  # fmt: skip
+           "readings_table", "flat_plate_limit", "POLE_ROW", "CLAIMS", "KEY_ROWS", "claims"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -211,3 +212,17 @@ KEY_ROWS: tuple[str, ...] = (
     "appF.V_c.geometric_plus_loop",
     "appF.G_orifice",
 )
+
+def claims(inputs: Inputs) -> ClaimsTable:
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``), its errata links at the built anchors.
+
+    Sphinx lower-cases the HTML id of a label (``errata-appX-...`` is ``#errata-appx-...`` on the
+    errata page), so the links to errata entries are lower-cased to match.
+    """
+    table = LEDGER.claims(CLAIMS, inputs)
+    table.hoverlib_html = _lower_errata_anchors(table.hoverlib_html)
+    return table
+
+
+def _lower_errata_anchors(html_text: str) -> str:
+    return re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"', html_text)

@@ -115,3 +115,18 @@ def test_compliant_walls_match_the_identified_lag() -> None:
     assert matched["beta_e (kPa)"] == pytest.approx(rigid["beta_e (kPa)"] / appB.time_lag_table(INPUTS).iloc[0, 1])
     # the simple lumped model's resistance is Appendix A's R_h within 1 %
     assert rigid["R_L1 g (Pa s/m³)"] == pytest.approx(rigid["R_h of Appendix A (Pa s/m³)"], rel=0.01)
+
+
+def test_working_rows_are_the_explained_ones() -> None:
+    card, _ = appB.LEDGER.card(list(appB.TABLE_A_ROWS), INPUTS)
+    explained = set(card.loc[card["status"] == "explained (working precision)", "id"])
+    assert explained == set(appB.WORKING_ROWS)
+    assert set(appB.TABLE_A_EXACT_ROWS) | set(appB.WORKING_ROWS) == set(appB.TABLE_A_ROWS)
+    t = appB.working_precision_table(INPUTS)
+    assert list(t.index) == ["R_L1, 2.55 kPa", "K_S, 1.27 kPa", "Z_c, 2.55 kPa"]
+    assert t.loc["R_L1, 2.55 kPa", "working precision"] == "428.1"
+
+
+def test_claims_link_the_errata_at_the_anchors_sphinx_writes() -> None:
+    html_text = appB.claims(INPUTS).hoverlib_html
+    assert 'href="errata.html#errata-appb-units"' in html_text and "errata-appB" not in html_text

@@ -88,3 +88,9 @@ def test_claims_carry_prose_verdicts_and_the_key_results_are_checks() -> None:
     assert k.loc["Eq 7.1's step response with Eq D.25 alone (sine parts dropped)", "value"] == "43 % out"
     assert k["value"].iloc[0] == "transposed and reversed, exactly"
     assert "Scorecard holds no row" in appD.key_results(INPUTS)._repr_html_()
+
+
+def test_live_error_table_pairs_live_and_recorded_errors() -> None:
+    t = appD.live_error_table(INPUTS, {"ilt": 7.7e-16})
+    assert t.loc["ilt", "relative error (benchmark)"] == "7.7e-16" and t.loc["zoh", "relative error (benchmark)"] == "—"
+    assert (t["relative error (live)"] == "< 1e-09").all()

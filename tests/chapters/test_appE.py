@@ -160,3 +160,15 @@ def test_the_studies_are_cached_but_return_fresh_frames() -> None:
     assert a.equals(b) and a is not b
     a.loc[0, "nfev"] = -1
     assert appE.powell_test_scaling().loc[0, "nfev"] != -1
+
+
+def test_the_page_tables_and_the_rosenbrock_paths() -> None:
+    sc = appE.powell_test_scaling()
+    assert list(appE.scaling_table(sc).columns) == ["test", "scale of J", "converged", "|z - z*|"]
+    assert list(appE.scaling_counts(sc).columns)[2:] == ["stages", "directions replaced", "evaluations"]
+    cmp = appE.powell_comparison()
+    assert list(appE.comparison_table(cmp)["final cost"][:4]) == ["< 1e-12"] * 4
+    assert list(appE.comparison_counts(cmp).columns) == ["problem", "method", "evaluations"]
+    paths = appE.rosenbrock_paths()
+    for pts, r in paths.values():
+        assert np.allclose(pts[0], [-1.2, 1.0]) and np.allclose(pts[-1], 1.0, atol=1e-6) and r.success
