@@ -28,6 +28,7 @@ parts:
       - file: appF_modified_heave
       - file: appG_wiener
       - file: tables_8_1_to_8_3
+      - file: table_a
   - caption: Using hoverlib
     numbered: false
     chapters:

@@ -143,3 +143,32 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_claims_carry_prose_verdicts_and_the_key_results_are_robust_checks() -> None:
+    t = appE.claims(appE.Inputs.build())
+    assert len(t) == len(appE.CLAIMS) and appE.KEY_ROWS == ()
+    assert all(c.verdict and not c.rows for c in appE.CLAIMS)
+    k = appE.key_results_table(appE.Inputs.build())["value"]
+    assert list(k) == ["λ* = 3.700000", "converges at 3 of 3 scales", "converges at 1 of 3 scales",
+                       "the same minimum on 4 of 4"]
+    assert "Scorecard holds no row" in appE.key_results(appE.Inputs.build())._repr_html_()
+
+
+def test_the_studies_are_cached_but_return_fresh_frames() -> None:
+    a, b = appE.powell_test_scaling(), appE.powell_test_scaling([1e-3, 1.0, 1e3])
+    assert a.equals(b) and a is not b
+    a.loc[0, "nfev"] = -1
+    assert appE.powell_test_scaling().loc[0, "nfev"] != -1
+
+
+def test_the_page_tables_and_the_rosenbrock_paths() -> None:
+    sc = appE.powell_test_scaling()
+    assert list(appE.scaling_table(sc).columns) == ["test", "scale of J", "converged", "|z - z*|"]
+    assert list(appE.scaling_counts(sc).columns)[2:] == ["stages", "directions replaced", "evaluations"]
+    cmp = appE.powell_comparison()
+    assert list(appE.comparison_table(cmp)["final cost"][:4]) == ["< 1e-12"] * 4
+    assert list(appE.comparison_counts(cmp).columns) == ["problem", "method", "evaluations"]
+    paths = appE.rosenbrock_paths()
+    for pts, r in paths.values():
+        assert np.allclose(pts[0], [-1.2, 1.0]) and np.allclose(pts[-1], 1.0, atol=1e-6) and r.success
