@@ -95,7 +95,7 @@ CONCLUSIONS = (
         "substantial reductions in the heave acceleration experienced over waves are possible and that this is "
         "achieved with a simultaneous reduction in craft drag.",
         ("ch05_static_measurements", "ch06_system_performance", "ch07_dynamic_analysis", "ch02_control_philosophy"),
-        ("ch5.", "ch6.", "ch7.eq7_12", "ch7.fig7_12", "ch7.height_loss", "ch2.G_ch", "ch7.s7_1_4"),
+        ("ch5.", "ch6.", "ch7.eq7_12", "ch7.fig7_12", "ch7.height_loss", "ch2.G_ch", "ch2.s2_2", "ch7.s7_1_4"),
         "The 40 % and the 22.4 % are measurements whose traces were never printed, so the book can test them only "
         "against the thesis's own models. The identified closed loop, Eq 7.12, has the damping ratio the thesis "
         "states ({ch7.eq7_12.zeta}), but no gain of the acceleration loop of Fig 7.10 reaches it: the nearest point "
@@ -144,7 +144,10 @@ CONCLUSIONS = (
         "{appF.V_c.geometric_plus_loop} m^3 for the cushion plus plenum box and loop; but its 1000 rad/s pole is not "
         "identifiable from the experiments described, and with it neither is that volume. The static heave "
         "stiffness of Table 5.1 gives {appC.static_wn} rad/s against the identified 26.0 rad/s (the thesis does not "
-        "relate the two). In §2.3.1, with an "
+        "relate the two). Read as a fit to the same record, the thesis's flat-plate check of Eq 7.11 cannot hold: "
+        "on a surrogate of Eq 7.10's record the flat plate returns a constant of {ch7.eq7_11.same_record.quad_const} "
+        "rad^2/s^2 against Eq 7.11's 676 (judged *ambiguous*: the thesis may have fitted another run). In §2.3.1, "
+        "with an "
         "unscaled atmosphere the model's adiabatic stiffness is n to the power {ch2.froude.C_B_error_exponent:+g} "
         "times the correctly scaled one (n the length scale), not n to the power -2: the printed exponent is that of "
         "the required scaling law. Either way the model's compressibility pole lies far out, as the thesis concludes.",
