@@ -143,8 +143,8 @@ CONCLUSIONS = (
         "Eq 7.10 maps, through Eq F.1, onto a cushion volume of {appF.V_c.measured_area} m^3, against "
         "{appF.V_c.geometric_plus_loop} m^3 for the cushion plus plenum box and loop; but its 1000 rad/s pole is not "
         "identifiable from the experiments described, and with it neither is that volume. The static heave "
-        "stiffness of Table 5.1 gives {appC.static_wn} rad/s against the identified 26.0 rad/s (the thesis does not "
-        "relate the two). Read as a fit to the same record, the thesis's flat-plate check of Eq 7.11 cannot hold: "
+        "stiffness of Table 5.1 gives {appC.static_wn} rad/s over every printed height (Chapter 5's fit "
+        "about the hover height reads a stiffer craft), against the identified 26.0 rad/s (the thesis does not relate them). Read as a fit to the same record, the thesis's flat-plate check of Eq 7.11 cannot hold: "
         "on a surrogate of Eq 7.10's record the flat plate returns a constant of {ch7.eq7_11.same_record.quad_const} "
         "rad^2/s^2 against Eq 7.11's 676 (judged *ambiguous*: the thesis may have fitted another run). In §2.3.1, "
         "with an "
@@ -538,7 +538,8 @@ CHAPTER_VERDICTS: tuple[tuple[str, str, str], ...] = (
     ("B", "appB_transmission_line", "Table A's derived entries follow from its inputs (kilogram-force units), "
      "with four misprints; its models have no lag, as the thesis says."),
     ("C", "appC_heave_motion", "The derivation holds step by step; the identified 26 rad/s is not the static "
-     "stiffness's {appC.static_wn} rad/s, which the thesis does not relate."),
+     "stiffness's {appC.static_wn} rad/s over every printed height (stiffer about the hover height), "
+     "which the thesis does not relate."),
     ("D", "appD_time_domain", "The transformations are right (misprints in the equations); the realisation's form "
      "decides the numerics. No numbers to check."),
     ("E", "appE_powell", "Step 3's test lacks the square of Powell's; no numbers to check."),

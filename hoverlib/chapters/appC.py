@@ -26,6 +26,7 @@ import pandas as pd
 from scipy.stats import linregress
 
 from hoverlib.craft import compressible_heave as chv
+from hoverlib.craft import static_stiffness as static_stiffness_fit
 from hoverlib.craft.heave.waves import FT_M
 from hoverlib.ledger import Chapter
 from hoverlib.ledger.claims import Claim, ClaimsTable
@@ -92,10 +93,15 @@ def lift_at(alpha_deg: float) -> pd.DataFrame:
 
 @functools.cache
 def static_stiffness(inputs: Inputs) -> tuple[float, float]:
-    """``(k, standard error)`` (N/m): minus the least-squares slope of lift on ``h_n`` at ``static_blade_angle_deg``."""
-    d = lift_at(inputs.static_blade_angle_deg)
-    r = linregress(d["h_n_cm"] / 100, 1e3 * d["L_kN"])
-    return -float(r.slope), float(r.stderr)
+    """``(k, standard error)`` (N/m): minus the least-squares slope of lift on ``h_n`` at ``static_blade_angle_deg``.
+
+    Over every printed height (Chapter 5's :func:`hoverlib.chapters.ch5.heave_stiffness`
+    fits only the heights about the hover point, and so reads a stiffer craft).
+    """
+    t = data.load_table_5_1()
+    heights = (float(t["h_n_cm"].min()), float(t["h_n_cm"].max()))
+    k = static_stiffness_fit.heave_stiffness(t, inputs.static_blade_angle_deg, inputs.craft_mass_kg, heights)
+    return k.stiffness_n_m, k.stderr_n_m
 
 
 def static_wn(inputs: Inputs) -> tuple[float, float]:
