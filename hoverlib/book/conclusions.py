@@ -434,10 +434,11 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         "(§2.3.1, §7.1.3) The compressibility pole is far out and of no significant effect; the flat plate is "
         "adequate over the 10 ft waves",
-        rows=("ch2.froude.C_B_error_exponent", "ch7.eq7_10.fig7_7b.pole_real", "appF.V_c.measured_area"),
+        rows=("ch2.froude.C_B_error_exponent", "ch7.eq7_10.fig7_7b.pole_real", "appF.V_c.measured_area",
+              "ch7.eq7_11.same_record.quad_const"),
         errata="errata-eq-7-10-pole-1000",
         why="The pole lies far out, but the experiment cannot say where; §2.3.1's exponent is the scaling law's, "
-        "not the error's",
+        "not the error's; fitted to the same record, the flat plate returns Eq 7.10's pair, not Eq 7.11",
     ),
     Claim(
         "Wiener optimal filtering gives encouraging results in the computer simulation (§10.0)",
