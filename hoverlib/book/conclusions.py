@@ -144,11 +144,12 @@ CONCLUSIONS = (
         "{appF.V_c.geometric_plus_loop} m^3 for the cushion plus plenum box and loop; but its 1000 rad/s pole is not "
         "identifiable from the experiments described, and with it neither is that volume. The static heave "
         "stiffness of Table 5.1 gives {appC.static_wn} rad/s over every printed height (Chapter 5's fit "
-        "about the hover height reads a stiffer craft), against the identified 26.0 rad/s (the thesis does not relate them). Read as a fit to the same record, the thesis's flat-plate check of Eq 7.11 cannot hold: "
-        "on a surrogate of Eq 7.10's record the flat plate returns a constant of {ch7.eq7_11.same_record.quad_const} "
+        "about the hover height reads a stiffer craft), against the identified 26.0 rad/s (the thesis does not "
+        "relate them). Read as a fit to the same record, the thesis's flat-plate check of Eq 7.11 cannot hold: on a "
+        "surrogate of Eq 7.10's record the flat plate returns a constant of {ch7.eq7_11.same_record.quad_const} "
         "rad^2/s^2 against Eq 7.11's 676 (judged *ambiguous*: the thesis may have fitted another run). In §2.3.1, "
-        "with an "
-        "unscaled atmosphere the model's adiabatic stiffness is n to the power {ch2.froude.C_B_error_exponent:+g} "
+        "with an unscaled atmosphere the model's adiabatic stiffness is n to the power "
+        "{ch2.froude.C_B_error_exponent:+g} "
         "times the correctly scaled one (n the length scale), not n to the power -2: the printed exponent is that of "
         "the required scaling law. Either way the model's compressibility pole lies far out, as the thesis concludes.",
     ),

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import functools
 import math
-import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import ClassVar
@@ -562,16 +561,7 @@ KEY_ROWS: tuple[str, ...] = (
     row_id("tau_S", MODEL_COLUMN),
 )
 
+
 def claims(inputs: Inputs) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``), its errata links at the built anchors.
-
-    Sphinx lower-cases the HTML id of a label (``errata-appX-...`` is ``#errata-appx-...`` on the
-    errata page), so the links to errata entries are lower-cased to match.
-    """
-    table = LEDGER.claims(CLAIMS, inputs)
-    table.hoverlib_html = _lower_errata_anchors(table.hoverlib_html)
-    return table
-
-
-def _lower_errata_anchors(html_text: str) -> str:
-    return re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"', html_text)
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
+    return LEDGER.claims(CLAIMS, inputs)

@@ -28,7 +28,6 @@ may change is the sampling interval of the Eq 7.1 grids, ``conditioning_dt``
 from __future__ import annotations
 
 import functools
-import re
 import warnings
 from dataclasses import dataclass
 from typing import ClassVar
@@ -41,7 +40,7 @@ import scipy.signal
 
 from hoverlib import lti
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults, claims_table
+from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults
 from hoverlib.ledger.report import fmt_bound
 from hoverlib.lti import reference
 from hoverlib.lti.fractions import PartialFractions
@@ -368,16 +367,8 @@ KEY_ROWS: tuple[str, ...] = ()
 
 
 def claims(inputs: Inputs | None = None) -> ClaimsTable:
-    """The page's claims-and-verdicts table (:func:`~hoverlib.ledger.claims.claims_table`): every verdict in prose.
-
-    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row. The
-    links to errata entries are lower-cased, as Sphinx writes a label's HTML id.
-    """
-    table = claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
-    # Sphinx lower-cases a label's HTML id: link the errata entries where the built page has them
-    table.hoverlib_html = re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"',
-                                 table.hoverlib_html)
-    return table
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
+    return LEDGER.claims(CLAIMS, inputs)
 
 
 def key_results_table(inputs: Inputs) -> pd.DataFrame:

@@ -11,7 +11,6 @@ so the Appendix E page shows them in cells excluded from nbval and
 from __future__ import annotations
 
 import functools
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -27,7 +26,7 @@ from hoverlib.ident.experiment import random_binary_input
 from hoverlib.ident.parametrisation import Parametrisation
 from hoverlib.ident.search import minimize_powell_thesis
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults, claims_table
+from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults
 from hoverlib.ledger.report import fmt_bound, fmt_count, fmt_sig
 from hoverlib.lti.factors import pole_error, siso_coefficients
 from hoverlib.thesis import models
@@ -426,16 +425,8 @@ KEY_ROWS: tuple[str, ...] = ()
 
 
 def claims(inputs: Inputs | None = None) -> ClaimsTable:
-    """The page's claims-and-verdicts table (:func:`~hoverlib.ledger.claims.claims_table`): every verdict in prose.
-
-    ``inputs`` is accepted for the page pattern's call and not used: no claim has a ledger row. The
-    links to errata entries are lower-cased, as Sphinx writes a label's HTML id.
-    """
-    table = claims_table(CLAIMS, pd.DataFrame({"id": pd.Series([], dtype=str), "status": pd.Series([], dtype=str)}))
-    # Sphinx lower-cases a label's HTML id: link the errata entries where the built page has them
-    table.hoverlib_html = re.sub(r'href="errata\.html#([^"]+)"', lambda m: f'href="errata.html#{m[1].lower()}"',
-                                 table.hoverlib_html)
-    return table
+    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
+    return LEDGER.claims(CLAIMS, inputs)
 
 
 def key_results_table(inputs: Inputs) -> pd.DataFrame:
