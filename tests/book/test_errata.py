@@ -48,3 +48,16 @@ def test_every_fragment_is_included() -> None:
     page = (BOOK / "errata.md").read_text(encoding="utf-8")
     for p in sorted((BOOK / "errata").glob("*.md")):
         assert f"errata/{p.name}" in page, f"book/errata/{p.name} is not included in book/errata.md"
+
+
+def test_book_sources_hold_no_control_characters() -> None:
+    """A backslash escape lost in a Python string (``"\\approx"`` read as BEL + ``pprox``) breaks MathJax."""
+    bad = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
+    sources = [*BOOK.glob("*.md"), *BOOK.glob("*.ipynb"), *(BOOK / "errata").glob("*.md")]
+    found = [
+        f"{p.name}:{n}"
+        for p in sources
+        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+        if bad.search(line)
+    ]
+    assert not found, f"control characters (a lost backslash escape?) in {found}"
