@@ -79,6 +79,9 @@ sphinx:
       - sphinx.ext.autosummary
       - sphinx.ext.napoleon
     html_show_copyright: false
+    # no general index or module index pages: the API reference lists its members itself, and the site has search
+    html_use_index: false
+    html_domain_indices: false
     # citations read "(Pierson and Moskowitz, 1964)"
     bibtex_reference_style: author_year
     # the theme reads its initial colour mode from this context value; unset, a fresh

@@ -40,6 +40,7 @@ import pandas as pd
 
 from hoverlib import ledger
 from hoverlib.book import replication
+from hoverlib.book.replication import by_chapter, by_chapter_groups
 from hoverlib.ledger import claims as ledger_claims
 from hoverlib.ledger.claims import Claim
 from hoverlib.ledger.report import format_card
@@ -583,27 +584,3 @@ def ledger_sentence() -> MarkdownText:
         f"The ledger holds {int(total['all'])} rows: " + ", ".join(parts) + f". Its {n_misprint} *misprint* rows are "
         f"{n_slips} independent slips of the thesis (a row that follows from another's slip is counted once)."
     )
-
-
-def by_chapter(rows: pd.DataFrame | None = None) -> pd.DataFrame:
-    """The ledger's rows by chapter (the book's order, then "all") and status (the vocabulary's order, then "all")."""
-    led = ledger.load_ledger() if rows is None else rows
-    chapters = sorted(led["chapter"].astype(str).unique(),
-                      key=lambda c: (not c.isdigit(), int(c) if c.isdigit() else 0, c))  # fmt: skip
-    xt = pd.crosstab(pd.Categorical(led["chapter"].astype(str), chapters, ordered=True), led["status"],
-                     margins=True, margins_name="all")  # fmt: skip
-    cols = [c for c in ledger.STATUSES if c in xt.columns] + ["all"]
-    return xt[cols].rename_axis(index="chapter", columns="status")
-
-
-#: the column groups of :func:`by_chapter_groups`: checks that hold (and too coarse), then the rest and the total
-_GROUPS = (
-    ("reproduced", "recovered (surrogate)", "explained (working precision)", "restated input", "too coarse to check"),
-    ("not identifiable", "misprint", "ambiguous", "not reproduced", "rebuilt only", "all"),
-)
-
-
-def by_chapter_groups(rows: pd.DataFrame | None = None) -> list[pd.DataFrame]:
-    """:func:`by_chapter` in two tables of columns that fit the text column (the chapters repeated in each)."""
-    xt = by_chapter(rows)
-    return [xt[[c for c in group if c in xt.columns]] for group in _GROUPS]

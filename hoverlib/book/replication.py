@@ -38,6 +38,8 @@ __all__ = [
     "compare",
     "summary",
     "slips",
+    "by_chapter",
+    "by_chapter_groups",
     "main",
 ]
 
@@ -171,6 +173,30 @@ def slips(table: pd.DataFrame | None = None) -> tuple[int, int]:
     table = load_ledger() if table is None else table
     rows = table[table["status"] == "misprint"]
     return independent(rows, table), len(rows)
+
+
+def by_chapter(rows: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The ledger's rows by chapter (the book's order, then "all") and status (the vocabulary's order, then "all")."""
+    led = load_ledger() if rows is None else rows
+    chapters = sorted(led["chapter"].astype(str).unique(),
+                      key=lambda c: (not c.isdigit(), int(c) if c.isdigit() else 0, c))  # fmt: skip
+    xt = pd.crosstab(pd.Categorical(led["chapter"].astype(str), chapters, ordered=True), led["status"],
+                     margins=True, margins_name="all")  # fmt: skip
+    cols = [c for c in STATUSES if c in xt.columns] + ["all"]
+    return xt[cols].rename_axis(index="chapter", columns="status")
+
+
+#: the column groups of :func:`by_chapter_groups`: checks that hold (and too coarse), then the rest and the total
+_GROUPS = (
+    ("reproduced", "recovered (surrogate)", "explained (working precision)", "restated input", "too coarse to check"),
+    ("not identifiable", "misprint", "ambiguous", "not reproduced", "rebuilt only", "all"),
+)
+
+
+def by_chapter_groups(rows: pd.DataFrame | None = None) -> list[pd.DataFrame]:
+    """:func:`by_chapter` in two tables of columns that fit the text column (the chapters repeated in each)."""
+    xt = by_chapter(rows)
+    return [xt[[c for c in group if c in xt.columns]] for group in _GROUPS]
 
 
 def main(argv: list[str] | None = None) -> int:
