@@ -27,6 +27,11 @@ parse:
 bibtex_bibfiles:
   - references.bib
 
+# The public address of the repository, shown with the provenance line of every page and of the
+# PDF. Unset (""): no public address is published yet, and the pages say so.
+repository:
+  url: ""
+
 html:
   use_repository_button: false
   use_issues_button: false
@@ -67,7 +72,16 @@ sphinx:
       - sphinx-mathjax-offline
       - sphinxcontrib.bibtex
       - hoverbook
+      # the API reference of the general layers (api_reference.md), from their numpydoc docstrings; these go in
+      # this list, not in `sphinx: extra_extensions`: jupyter-book resets the list to its defaults when that key
+      # is set, and `config: extensions` above replaces it whole
+      - sphinx.ext.autodoc
+      - sphinx.ext.autosummary
+      - sphinx.ext.napoleon
     html_show_copyright: false
+    # no general index or module index pages: the API reference lists its members itself, and the site has search
+    html_use_index: false
+    html_domain_indices: false
     # citations read "(Pierson and Moskowitz, 1964)"
     bibtex_reference_style: author_year
     # the theme reads its initial colour mode from this context value; unset, a fresh
@@ -82,6 +96,23 @@ sphinx:
     nb_execution_show_tb: true
     nb_execution_raise_on_error: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # the API reference: signatures without type hints (the docstrings give the types), members in source order,
+    # numpydoc sections by napoleon, no stub pages (autosummary tables link to the objects on the page)
+    autodoc_typehints: none
+    autodoc_member_order: bysource
+    autodoc_default_options:
+      exclude-members: "__init__, __call__, __iter__, __post_init__, __str__, __repr__"
+    autosummary_generate: false
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    napoleon_use_param: false
+    napoleon_use_rtype: false
+    napoleon_use_ivar: false
+    # offline build: numpy, scipy, python-control, pandas, matplotlib and the plain-word types of numpydoc
+    # ("array_like", "float") have no inventory to link to; a reference into hoverlib must resolve
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|np|scipy|control|pandas|pd|matplotlib|mpmath|sympy)(\\..*)?"]
+      - ["py:class", "(?!hoverlib\\.).*"]
     html_theme_options:
       use_download_button: true
       use_fullscreen_button: false

@@ -1,8 +1,7 @@
 """Every chapter and appendix notebook has one ``parameters`` cell, and it is the registry's.
 
-The notebooks are read as they are in ``book/`` (engineers add chapters in
-parallel), against ``data/parameters.csv`` as it is: a notebook with no
-registry rows fails with a message saying what to add.
+The notebooks are read as they are in ``book/``, against ``data/parameters.csv``
+as it is: a notebook with no registry rows fails with a message saying what to add.
 """
 
 from __future__ import annotations
@@ -14,9 +13,11 @@ import nbformat
 import pytest
 
 from hoverlib.book.whatif import book_dir, chapter_notebooks
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis import parameters as params
 
 BOOK = book_dir()
+#: characters of a code line the page shows without cutting it (the book's code column)
+CODE_COLUMN = 79
 
 NOTEBOOKS = chapter_notebooks()
 
@@ -38,9 +39,10 @@ def test_there_are_chapter_notebooks() -> None:
 
 @pytest.mark.parametrize("stem", NOTEBOOKS)
 def test_each_notebook_has_one_parameters_cell_and_registry_rows(stem: str) -> None:
-    assert stem in P.notebooks(), (
+    assert stem in params.notebooks(), (
         f"book/{stem}.ipynb has no rows in data/parameters.csv: declare its inputs there (name, unit, thesis value, "
-        f"range; CONTRIBUTING.md 'Parameters'), then paste P.cell_source({stem!r}) into one cell tagged 'parameters'"
+        f"range; CONTRIBUTING.md 'Parameters'), then paste parameters.cell_source({stem!r}) into one cell "
+        "tagged 'parameters'"
     )
     tagged = _tagged(stem)
     assert len(tagged) == 1, f"book/{stem}.ipynb has {len(tagged)} cells tagged 'parameters'; it needs exactly one"
@@ -48,57 +50,44 @@ def test_each_notebook_has_one_parameters_cell_and_registry_rows(stem: str) -> N
 
 
 def _with_parameters() -> list[str]:
-    return [nb for nb in NOTEBOOKS if nb in P.notebooks() and len(_tagged(nb)) == 1]
+    return [nb for nb in NOTEBOOKS if nb in params.notebooks() and len(_tagged(nb)) == 1]
 
 
 @pytest.mark.parametrize("stem", _with_parameters())
 def test_the_parameters_cell_is_the_registry(stem: str) -> None:
     cell = _cells(stem)[_tagged(stem)[0]]
-    hint = f"expected (P.cell_source({stem!r})):\n{P.cell_source(stem)}"
-    assigned = P.read_cell(cell.source)
-    declared = P.defaults(stem)
+    hint = f"expected (params.cell_source({stem!r})):\n{params.cell_source(stem)}"
+    assigned = params.read_cell(cell.source)
+    declared = params.defaults(stem)
     assert set(assigned) == set(declared), (
         f"book/{stem}.ipynb parameters cell assigns {sorted(assigned)}, "
         f"the registry declares {sorted(declared)}; {hint}"
     )
     for name, (value, comment) in assigned.items():
-        p = P.spec(name)
+        p = params.spec(name)
         assert type(value) is type(p.default) and value == p.default, (
             f"book/{stem}.ipynb: {name} = {value!r}, but its registry default is {p.default!r}; {hint}"
         )
-        for what, ok in _comment_gives(p, comment).items():
-            assert ok, f"book/{stem}.ipynb: the comment of {name} does not give its {what}; {hint}"
-
-
-def _comment_gives(p: P.Parameter, comment: str) -> dict[str, bool]:
-    """Whether a parameters-cell comment gives the unit, the thesis value and the range of ``p``.
-
-    The unit as ``[unit]``; the thesis value as its first number (or "not ..."
-    where the thesis gives none); the range as the registry prints it, or as
-    ``range [...]`` / ``range (...)`` in the notebook's own words (a range in
-    minutes and hours, say), or as the choices of a str or bool parameter.
-    """
-    low = comment.lower()
-    tv = p.thesis_value.strip() or "not stated"
-    first = re.search(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", tv)
-    thesis = "not" in low if tv.lower().startswith("not") or not first else first.group(0) in comment
-    choices = p.choices or (("True", "False") if p.type == "bool" else ())
-    rng = (
-        p.range_text() in comment
-        or re.search(r"range\s*[\[(]", low) is not None
-        or bool(choices and all(c in comment for c in choices))
-    )
-    return {"unit": f"[{p.unit}]" in comment, "thesis value": thesis, "range": rng}
+        assert comment == params.comment(name), (
+            f"book/{stem}.ipynb: the comment of {name} is {comment!r}, not its unit and label; {hint}"
+        )
+    longest = max(len(line) for line in cell.source.splitlines())
+    assert longest <= CODE_COLUMN, f"book/{stem}.ipynb: a parameters-cell line of {longest} characters is cut on a page"
 
 
 @pytest.mark.parametrize("stem", _with_parameters())
-def test_a_later_cell_activates_the_parameters(stem: str) -> None:
+def test_a_later_cell_builds_the_page_inputs(stem: str) -> None:
+    """The cell after the parameters cell passes every parameter to the page's inputs (``Inputs.build(name=name)``)."""
     cells = _cells(stem)
     later = "\n".join(c.source for c in cells[_tagged(stem)[0] + 1 :] if c.cell_type == "code")
-    assert re.search(rf"use\(\s*[\"']{stem}[\"']", later), (
-        f'book/{stem}.ipynb: no cell after the parameters cell calls P.use("{stem}", ...), so the rebuild '
-        "functions would not see a changed value"
+    m = re.search(r"Inputs\.build\(([^)]*)\)", later)
+    assert m, (
+        f"book/{stem}.ipynb: no cell after the parameters cell builds the page's inputs "
+        "(<page>.Inputs.build(name=name, ...)), so its functions would not see a changed value"
     )
+    passed = set(re.findall(r"(\w+)\s*=\s*(\w+)", m.group(1)))
+    missing = [n for n in params.names(stem) if (n, n) not in passed]
+    assert not missing, f"book/{stem}.ipynb: Inputs.build(...) does not pass {missing} from the parameters cell"
 
 
 def _distinctive(v: object) -> bool:
@@ -130,7 +119,7 @@ def test_no_other_cell_hard_codes_a_parameter(stem: str) -> None:
     Round values (0.5, 5.0, 10) are left out: they are as likely a grid or a
     plot setting as a copy of a parameter.
     """
-    values = {(type(v), v): n for n, v in P.defaults(stem).items() if _distinctive(v)}
+    values = {(type(v), v): n for n, v in params.defaults(stem).items() if _distinctive(v)}
     tagged = _tagged(stem)[0]
     found = []
     for i, c in enumerate(_cells(stem)):
@@ -157,7 +146,8 @@ def test_the_hard_code_check_sees_arguments_but_not_styling() -> None:
     ]
 
 
-def test_the_comment_check() -> None:
-    p = P.spec("c_d")
-    assert all(_comment_gives(p, P.comment("c_d")).values())
-    assert _comment_gives(p, "discharge coefficient") == {"unit": False, "thesis value": False, "range": False}
+def test_the_registry_labels_fit_the_code_column() -> None:
+    for name in params.names():
+        p = params.spec(name)
+        line = f"{name} = {p.default!r}  # {params.comment(name)}"
+        assert len(line) <= CODE_COLUMN, f"{name}: its parameters-cell line has {len(line)} characters: {line}"

@@ -16,9 +16,9 @@ does three things:
    ``parameters`` cell, into ``build/whatif/<notebook>.ipynb`` (git-ignored;
    the stored outputs in ``book/`` that nbval compares are never written);
 3. rebuilds that chapter's ledger rows (:func:`ledger_ids`) twice, as the
-   scorecard does (:func:`hoverlib.book.replication.check_all`): at the defaults,
-   and inside :func:`hoverlib.thesis.parameters.override` with the reader's values,
-   so that the numbers, not only the notebook, see them. It prints, for each
+   scorecard does (:meth:`hoverlib.ledger.Chapter.card`): from the page's inputs
+   at their defaults, and from the page's inputs with the reader's values, so
+   that the numbers, not only the notebook, see them. It prints, for each
    row, the thesis value, the default rebuilt value, the what-if value, the
    stored status and the status the row would have, marking the rows whose
    status would change (:func:`implied_status`).
@@ -33,7 +33,6 @@ import argparse
 import difflib
 import math
 import os
-import re
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -42,14 +41,15 @@ from typing import Any
 
 import pandas as pd
 
-from hoverlib.thesis import parameters as P
+from hoverlib.ledger import page_prefix, page_rows
+from hoverlib.ledger.report import format_card
+from hoverlib.thesis import parameters as params
 
 __all__ = [
     "repository",
     "book_dir",
     "chapter_notebooks",
     "notebook_path",
-    "notebook_prefix",
     "ledger_ids",
     "parse_assignments",
     "implied_status",
@@ -84,12 +84,19 @@ def book_dir() -> Path:
     """The ``book/`` folder of :func:`repository`."""
     return repository() / "book"
 
-_STEM = re.compile(r"^(?:ch(?P<ch>\d+)|app(?P<app>[A-Z]))_\w+$")
 
 
 def chapter_notebooks() -> list[str]:
     """Stems of the chapter and appendix notebooks in ``book/`` (``ch05_...``, ``appD_...``), sorted."""
-    return sorted(p.stem for p in book_dir().glob("*.ipynb") if _STEM.match(p.stem))
+    return sorted(p.stem for p in book_dir().glob("*.ipynb") if _is_page(p.stem))
+
+
+def _is_page(stem: str) -> bool:
+    try:
+        page_prefix(stem)
+    except ValueError:
+        return False
+    return True
 
 
 def notebook_path(notebook: str) -> Path:
@@ -109,30 +116,9 @@ def notebook_path(notebook: str) -> Path:
     return book_dir() / f"{stem}.ipynb"
 
 
-def notebook_prefix(notebook: str) -> str:
-    """The ledger-id prefix of a notebook: ``ch05_static_measurements`` -> ``"ch5"``, ``appD_x`` -> ``"appD"``."""
-    m = _STEM.match(notebook)
-    if not m:
-        raise ValueError(f"{notebook!r} is not a chapter (chNN_...) or appendix (appX_...) notebook stem")
-    return f"ch{int(m['ch'])}" if m["ch"] else f"app{m['app']}"
-
-
 def ledger_ids(notebook: str, ledger: pd.DataFrame | None = None) -> list[str]:
-    """The ledger rows that belong to ``notebook``, in ledger order: the one rule.
-
-    A row belongs to the notebook whose prefix (:func:`notebook_prefix`) is the
-    part of its id before the first dot: ``ch5.t5_1.Q.h+7.a0`` belongs to
-    ``ch05_static_measurements``, ``appD.eq_d24...`` to ``appD_...``. Ledger
-    ids are written that way by every chapter (CONTRIBUTING.md), so a chapter
-    added later needs no edit here. A row that a page shows but that belongs
-    to another chapter (the §4.1.2 cushion rectangle on the Chapter 5 page)
-    belongs to that chapter.
-    """
-    from hoverlib.ledger import load_ledger
-
-    ledger = load_ledger() if ledger is None else ledger
-    prefix = notebook_prefix(notebook)
-    return [rid for rid in ledger["id"] if rid.split(".", 1)[0] == prefix]
+    """The ledger rows of ``notebook``, in ledger order (:func:`hoverlib.ledger.page_rows`: the one rule)."""
+    return page_rows(page_prefix(notebook), ledger)
 
 
 def parse_assignments(notebook: str, assignments: Sequence[str]) -> dict[str, Any]:
@@ -147,7 +133,7 @@ def parse_assignments(notebook: str, assignments: Sequence[str]) -> dict[str, An
         For a token that is not ``name=value``, a name given twice, a value
         of the wrong type or outside its physical range.
     """
-    declared = P.names(notebook)
+    declared = params.names(notebook)
     if not declared:
         raise KeyError(f"no parameters declared for notebook {notebook!r} in data/parameters.csv")
     out: dict[str, Any] = {}
@@ -161,10 +147,10 @@ def parse_assignments(notebook: str, assignments: Sequence[str]) -> dict[str, An
         if name not in declared:
             close = difflib.get_close_matches(name, declared, n=3, cutoff=0.5)
             hint = f"did you mean {', '.join(map(repr, close))}?" if close else f"known: {', '.join(declared)}"
-            other = P.spec(name).notebooks if name in P.names() else ()
+            other = params.spec(name).notebooks if name in params.names() else ()
             elsewhere = f" ({name!r} is a parameter of {', '.join(other)})" if other else ""
             raise KeyError(f"unknown parameter {name!r} for notebook {notebook!r}{elsewhere}; {hint}")
-        out[name] = P.parse(name, text)
+        out[name] = params.parse(name, text)
     return out
 
 
@@ -203,12 +189,12 @@ def implied_status(status: str, evidence: str, within: bool, rebuilt: float) -> 
     return status
 
 
-def _card(ledger: pd.DataFrame) -> pd.DataFrame:
-    from hoverlib.book import replication
-    from hoverlib.ledger import report
+def _card(ids: list[str], inputs: Any) -> pd.DataFrame:
+    """The page's rows ``ids`` rebuilt from ``inputs`` and judged, with the shown value and the implied status."""
+    from hoverlib.book.replication import page_of
 
-    card, _ = replication.check_all(ledger)
-    shown = report.format_card(card)
+    card, _ = page_of(ids[0]).card(ids, inputs)
+    shown = format_card(card)
     card = card.set_index("id")
     card["shown"] = shown["rebuilt"]
     card["implied"] = [
@@ -234,20 +220,17 @@ def compare(notebook: str, **values: Any) -> pd.DataFrame:
     KeyError
         for a parameter the notebook does not declare.
     """
-    from hoverlib.ledger import load_ledger
+    from hoverlib.book.replication import page_of
 
     notebook = notebook_path(notebook).stem
-    values = P.check(notebook, **values)
-    ledger = load_ledger()
-    ids = ledger_ids(notebook, ledger)
+    values = params.check(notebook, **values)
+    ids = ledger_ids(notebook)
     columns = ["unit", "thesis", "default", "what-if", "default_value", "whatif_value", "status", "what-if status"]
     if not ids:
         return pd.DataFrame(columns=[*columns, "changes"], index=pd.Index([], name="id"))
-    rows = ledger.set_index("id").loc[ids].reset_index()
-    with P.override(**P.defaults(notebook)):  # the defaults, whatever a session has activated
-        base = _card(rows)
-        with P.override(**values):
-            new = _card(rows)
+    page = page_of(ids[0])
+    base = _card(ids, page.inputs.build())
+    new = _card(ids, page.inputs.build(**values))
     out = pd.DataFrame(
         {
             "unit": base["unit"],
@@ -339,7 +322,7 @@ class WhatIf:
         if self.output is not None:
             lines.append(f"executed notebook: {_shown_path(self.output)}")
         if self.rows.empty:
-            lines[2] = f"(the ledger has no rows with ids starting {notebook_prefix(self.notebook)}.)"
+            lines[2] = f"(the ledger has no rows with ids starting {page_prefix(self.notebook)}.)"
         return "\n".join(lines)
 
 
@@ -374,7 +357,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     try:
         if args.list:
-            print(P.markdown(notebook_path(args.notebook).stem))
+            print(params.markdown(notebook_path(args.notebook).stem))
             return 0
         result = run(args.notebook, args.assignments, args.out, execute_notebook=not args.no_execute)
     except (KeyError, ValueError) as exc:

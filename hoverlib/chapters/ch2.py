@@ -1,4 +1,4 @@
-"""Ledger rebuilds of Chapter 2: the rigid-skirt gain of §2.4 and the Froude-scaling claim of §2.3.1.
+"""The Chapter 2 page (control philosophy): the rigid-skirt gain of §2.4, the Froude-scaling claim of §2.3.1.
 
 Also the chapter's block diagrams as python-control interconnections of the
 identified blocks (:func:`inner_loop`, :func:`craft_cushion`, :func:`system`):
@@ -9,9 +9,22 @@ rigid-skirt gain (or, ``flexible=True``, times the second-order skirt dynamics o
 §7.1.6), ``G_hc`` the cushion pressure per wave height of the compressible model
 (Eq 7.9 with Eq 7.10, ``P_c = (m/A_e) h''``). The loop gains are parameters:
 the thesis prints none.
+
+The page's claims and key results are :data:`CLAIMS` and :data:`KEY_ROWS`; the
+§2.3.1 compressibility error is also evaluated in the arm's field
+(:func:`compressibility_factors`, :mod:`hoverlib.craft.scaling`).
+
+Every input a reader may change (the loop gains ``inner_loop_gain`` and
+``acceleration_gain``, the cushion area ``effective_area_m2``: the parameters of
+``ch02_control_philosophy`` in ``data/parameters.csv``) is a field of
+:class:`Inputs`, which the functions that depend on it take as their first argument.
 """
 
 from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import ClassVar
 
 import control
 import numpy as np
@@ -19,70 +32,131 @@ import pandas as pd
 
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import control_system as cs
+from hoverlib.craft import scaling, static
 from hoverlib.craft import surrogate as S
-from hoverlib.ledger import register
+from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
+    "Inputs",
+    "LEDGER",
+    "compare",
+    "CLAIMS",
+    "KEY_ROWS",
     "AREAS",
+    "MASSES",
+    "G_CH_IDS",
+    "areas",
     "rigid_skirt_table",
     "static_gains",
+    "arm_field",
+    "compressibility_factors",
     "blocks",
+    "block_table",
     "inner_loop",
+    "inner_loop_table",
     "craft_cushion",
     "system",
+    "sensitivity",
+    "equivalent_pressure_gain",
     "blade_angle_characteristics",
     "skirt_sketch",
     "point_mass_sketch",
 ]
 
 
-def _area_lift_slope() -> float:
-    from hoverlib.chapters import ch5
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 2 page's inputs (``data/parameters.csv``, notebook ``ch02_control_philosophy``)."""
 
-    return ch5.area_effective_pooled()
-
-
-#: The two readings of A_e the thesis allows: the measured cushion area (§4.1.2) and the
-#: lift/pressure slope of Table 5.1 (§5.1.4, rebuilt in Chapter 5).
-AREAS = {"measured 1.039 m²": lambda: constants.get("cushion_area_m2"), "lift slope (Table 5.1)": _area_lift_slope}
-
-
-def rigid_skirt_table() -> pd.DataFrame:
-    """``G_ch = A_e/(M_H + M_S)`` (m²/kg) for each reading of ``A_e`` and of ``M_H + M_S`` (§2.4).
-
-    ``M_S`` is not printed: ``M_H + M_S`` is at most the 69.4 kg total (which also holds
-    the mounting tube and fan hub) and at least the 28.8 kg bare hull (``M_S = 0``).
-    """
-    masses = {
-        "total 69.4 kg (M_S = 40.6 kg incl. tube, hub)": constants.get("mass_total_kg"),
-        "bare hull 28.8 kg (M_S = 0, upper bound)": constants.get("mass_hull_kg"),
-    }
-    rows = {}
-    for mk, m in masses.items():
-        rows[mk] = {ak: cs.rigid_skirt_gain(a(), m) for ak, a in AREAS.items()}
-    return pd.DataFrame(rows).T
+    NOTEBOOK: ClassVar[str] = "ch02_control_philosophy"
+    inner_loop_gain: float
+    acceleration_gain: float
+    effective_area_m2: float
 
 
-_G_CH_IDS = {
-    "ch2.G_ch.rigid.total.measured_area": ("total", "measured 1.039 m²"),
-    "ch2.G_ch.rigid.total.lift_slope_area": ("total", "lift slope (Table 5.1)"),
-    "ch2.G_ch.rigid.hull.measured_area": ("hull", "measured 1.039 m²"),
-    "ch2.G_ch.rigid.hull.lift_slope_area": ("hull", "lift slope (Table 5.1)"),
+LEDGER = Chapter("ch2", Inputs)
+compare = LEDGER.compare
+
+#: The two readings of A_e the thesis allows: the measured cushion area (§4.1.2, the
+#: ``effective_area_m2`` input) and the lift/pressure slope of Table 5.1 (§5.1.4, rebuilt in Chapter 5).
+AREAS = ("measured 1.039 m²", "lift slope (Table 5.1)")
+
+#: The two readings of ``M_H + M_S`` (§2.4): ``M_S`` is not printed, so the sum is at most the
+#: 69.4 kg total (which also holds the mounting tube and fan hub) and at least the 28.8 kg bare hull.
+MASSES = {
+    "total": ("total 69.4 kg (M_S = 40.6 kg incl. tube, hub)", "mass_total_kg"),
+    "hull": ("bare hull 28.8 kg (M_S = 0, upper bound)", "mass_hull_kg"),
 }
-for _rid, (_m, _a) in _G_CH_IDS.items():
-    register(
-        _rid,
-        lambda m=_m, a=_a: cs.rigid_skirt_gain(
-            AREAS[a](), constants.get("mass_total_kg" if m == "total" else "mass_hull_kg")
-        ),
+
+#: The rigid-skirt rows: ``id: (mass reading of MASSES, area reading of AREAS)``.
+G_CH_IDS = {
+    "ch2.G_ch.rigid.total.measured_area": ("total", AREAS[0]),
+    "ch2.G_ch.rigid.total.lift_slope_area": ("total", AREAS[1]),
+    "ch2.G_ch.rigid.hull.measured_area": ("hull", AREAS[0]),
+    "ch2.G_ch.rigid.hull.lift_slope_area": ("hull", AREAS[1]),
+}
+
+
+def areas(inputs: Inputs) -> dict[str, float]:
+    """``A_e`` (m^2) under each reading of :data:`AREAS`: the ``effective_area_m2`` input and the Table 5.1 slope."""
+    return {AREAS[0]: inputs.effective_area_m2, AREAS[1]: static.pooled_effective_area().area_m2}
+
+
+def rigid_skirt_table(inputs: Inputs) -> pd.DataFrame:
+    """``G_ch = A_e/(M_H + M_S)`` (m²/kg) for each reading of ``A_e`` (:func:`areas`) and of ``M_H + M_S`` (§2.4)."""
+    a = areas(inputs)
+    return pd.DataFrame(
+        {label: {ak: cs.rigid_skirt_gain(av, constants.get(mass)) for ak, av in a.items()}
+         for label, mass in MASSES.values()}  # fmt: skip
+    ).T
+
+
+for _rid, (_m, _a) in G_CH_IDS.items():
+    LEDGER.register(
+        _rid, lambda inputs, m=_m, a=_a: cs.rigid_skirt_gain(areas(inputs)[a], constants.get(MASSES[m][1]))
     )
-register("ch2.froude.C_B_error_exponent", lambda: float(chv.froude_exponents()["error"]))
-register("ch2.froude.C_B_required_exponent", lambda: float(chv.froude_exponents()["required"]))
+LEDGER.register("ch2.froude.C_B_error_exponent", lambda inputs: float(chv.froude_exponents()["error"]))
+LEDGER.register("ch2.froude.C_B_required_exponent", lambda inputs: float(chv.froude_exponents()["required"]))
 
 
-@P.cache
+def arm_field(inputs: Inputs) -> float:
+    """The field the model hovers in (g): the hover balance at the 2.0 kPa operating pressure of §4.4.2.
+
+    ``P_c A_e / (m g)`` with ``A_e`` the ``effective_area_m2`` input and the 69.4 kg
+    total mass (:func:`hoverlib.craft.scaling.hover_field`); the arm's radius and
+    speed are not printed, so this is the field the thesis's own numbers imply
+    (about 3 g), as Chapter 9 takes it.
+    """
+    return scaling.hover_field(constants.get("simulator_mean_pressure_kPa"), inputs.effective_area_m2,
+                               constants.get("mass_total_kg"), constants.get("g_m_s2"))  # fmt: skip
+
+
+@LEDGER.rebuilds("ch2.froude.C_B_error_factor")
+def compressibility_error_in_field(inputs: Inputs) -> float:
+    """The model's ``C_B`` over its Froude-scaled value in the arm's field (:func:`arm_field`), ``P_A`` unscaled."""
+    return scaling.adiabatic_stiffness_error(constants.get("model_scale"), arm_field(inputs))
+
+
+def compressibility_factors(inputs: Inputs) -> pd.DataFrame:
+    """§2.3.1 at the 0.19 scale: the model's ``C_B`` over the correctly scaled one, by the field the model is in.
+
+    Rows: earth gravity (the dimensional analysis of :func:`~hoverlib.craft.compressible_heave.froude_exponents`),
+    the hover-balance field of :func:`arm_field`, and the field ``l_f/l_m`` g at which ``C_B`` scales correctly.
+    """
+    k = constants.get("model_scale")
+    fields = {"earth gravity": 1.0, "the arm's field (hover balance at 2.0 kPa)": arm_field(inputs),
+              "a field of l_f/l_m g": 1.0 / k}  # fmt: skip
+    return pd.DataFrame(
+        {"field (g)": list(fields.values()),
+         "model C_B / scaled C_B": [scaling.adiabatic_stiffness_error(k, g) for g in fields.values()]},
+        index=pd.Index(list(fields), name="the model hovers in"),
+    )  # fmt: skip
+
+
+@functools.cache  # printed data: depends on no parameter
 def static_gains() -> dict[str, float]:
     """Median Table 5.1 slopes ``dP_L/dalpha`` and ``dP_c/dalpha`` (kPa/deg) over the heights in Table A's range."""
     t = data.load_table_5_1()
@@ -96,10 +170,16 @@ def static_gains() -> dict[str, float]:
     return {"dP_L/dalpha": float(np.median(a[:, 0])), "dP_c/dalpha": float(np.median(a[:, 1]))}
 
 
-def blocks(flexible: bool = False) -> dict[str, control.TransferFunction]:
-    """The identified blocks with physical static gains (deg, kPa, m/s^2, m); see the module docstring."""
+LEDGER.register("ch2.s2_2.dPc_dalpha", lambda inputs: static_gains()["dP_c/dalpha"])
+
+
+def blocks(inputs: Inputs, flexible: bool = False) -> dict[str, control.TransferFunction]:
+    """The identified blocks with physical static gains (deg, kPa, m/s^2, m); see the module docstring.
+
+    ``A_e`` is the ``effective_area_m2`` input; the mass the 69.4 kg total (§4.1.1).
+    """
     k = static_gains()
-    area, mass = constants.get("cushion_area_m2"), constants.get("mass_total_kg")
+    area, mass = inputs.effective_area_m2, constants.get("mass_total_kg")
     g_ch = control.tf([1e3 * cs.rigid_skirt_gain(area, mass)], [1.0])  # (m/s^2) per kPa
     if flexible:
         g_ch = g_ch * models.G_ch(constants.get("craft_cushion_wn_rad_s"), constants.get("craft_cushion_zeta"))
@@ -114,25 +194,83 @@ def blocks(flexible: bool = False) -> dict[str, control.TransferFunction]:
     }
 
 
-def inner_loop(k_p: float | None = None):
-    """Fig 2.3 closed with pressure gain ``k_p`` (deg/kPa; default the ``inner_loop_gain`` parameter)."""
-    b = blocks()
-    k_p = P.get("inner_loop_gain") if k_p is None else k_p
+def _poles(sys, n: int | None = None) -> str:
+    """The poles, one of each complex pair, nearest the imaginary axis first (the first ``n``)."""
+    p = np.sort_complex(control.poles(sys))[::-1]
+    p = p[p.imag >= -1e-9][:n]
+    return ", ".join(f"{v.real:.1f}" if abs(v.imag) < 1e-9 else f"{v.real:.1f} ± {abs(v.imag):.1f}j" for v in p)
+
+
+def block_table(inputs: Inputs) -> pd.DataFrame:
+    """Each block of :func:`blocks`: its static gain and poles (one of each pair), nearest the imaginary axis first."""
+    rows = {}
+    for name, blk in blocks(inputs).items():
+        rows[name] = {"static gain": f"{float(np.real(control.dcgain(blk))):.4g}",
+                      "poles (rad/s)": _poles(blk) if len(control.poles(blk)) else "none (a gain)"}  # fmt: skip
+    out = pd.DataFrame(rows).T
+    out.index.name = "block"
+    return out
+
+
+def inner_loop_table(inputs: Inputs) -> pd.DataFrame:
+    """The inner loop open (``k_p`` = 0) and closed (the ``inner_loop_gain`` input): static gains, slowest poles.
+
+    The static gains are per unit servo command ``d``; the poles are the three
+    nearest the imaginary axis (one of each complex pair).
+    """
+    rows = {}
+    for label, k_p in (("open (k_p = 0)", 0.0), (f"closed (k_p = {inputs.inner_loop_gain:g} deg/kPa)", None)):
+        sys = inner_loop(inputs, k_p)
+        g = np.real(control.dcgain(sys)).ravel()
+        rows[label] = {"alpha per command": f"{g[0]:.3f}", "P_L (kPa per command)": f"{g[1]:.3f}",
+                       "P_c (kPa per command)": f"{g[2]:.3f}", "slowest poles (rad/s)": _poles(sys, 3)}  # fmt: skip
+    out = pd.DataFrame(rows).T
+    out.index.name = "inner loop"
+    return out
+
+
+def inner_loop(inputs: Inputs, k_p: float | None = None):
+    """Fig 2.3 closed with pressure gain ``k_p`` (deg/kPa; default the ``inner_loop_gain`` input)."""
+    b = blocks(inputs)
+    k_p = inputs.inner_loop_gain if k_p is None else k_p
     return cs.inner_loop(b["G_alpha"], b["G_alphaL"], b["G_LC"], k_p=k_p)
 
 
-def craft_cushion(flexible: bool = False):
+def craft_cushion(inputs: Inputs, flexible: bool = False):
     """Fig 2.5 with the rigid (default) or flexible skirt."""
-    b = blocks(flexible)
+    b = blocks(inputs, flexible)
     return cs.craft_cushion(b["G_ch"], b["G_hc"])
 
 
-def system(k_p: float | None = None, k_a: float | None = None, flexible: bool = False):
-    """Fig 2.6 with the parameters ``inner_loop_gain`` and ``acceleration_gain`` (or the given gains)."""
-    b = blocks(flexible)
-    k_p = P.get("inner_loop_gain") if k_p is None else k_p
-    k_a = P.get("acceleration_gain") if k_a is None else k_a
+def system(inputs: Inputs, k_p: float | None = None, k_a: float | None = None, flexible: bool = False):
+    """Fig 2.6 with the inputs ``inner_loop_gain`` and ``acceleration_gain`` (or the given gains)."""
+    b = blocks(inputs, flexible)
+    k_p = inputs.inner_loop_gain if k_p is None else k_p
+    k_a = inputs.acceleration_gain if k_a is None else k_a
     return cs.heave_control_system(b["G_alpha"], b["G_alphaL"], b["G_LC"], b["G_ch"], b["G_hc"], k_p=k_p, k_a=k_a)
+
+
+def sensitivity(inputs: Inputs, w: np.ndarray) -> np.ndarray:
+    """``|h''/h_w|`` with both loops closed over that of the craft-cushion dynamics alone, at ``w`` (rad/s).
+
+    As Fig 2.6 is drawn the wave enters at the summing point of ``P_c``, so the
+    ratio is the magnitude of the loops' sensitivity function ``1/(1 + L)``.
+    """
+    w = np.asarray(w, dtype=float)
+    full, passive = system(inputs), craft_cushion(inputs)
+    return np.abs(full(1j * w)[3, 1]) / np.abs(passive(1j * w)[1, 1])
+
+
+def equivalent_pressure_gain(inputs: Inputs) -> float:
+    """``k_p + k_a G_ch`` (deg/kPa): with the rigid-skirt gain, acceleration feedback is pressure feedback.
+
+    ``h'' = G_ch P_c`` with ``G_ch`` a gain, so ``u = d - k_p P_c - k_a h''`` is
+    ``d - (k_p + k_a G_ch) P_c``: Fig 2.6 with ``(k_p, k_a)`` is the inner loop
+    alone with this gain (``tests/chapters/test_ch2.py`` checks the two
+    interconnections agree). With the flexible skirt (``blocks(flexible=True)``) they differ.
+    """
+    g_ch = float(np.real(control.dcgain(blocks(inputs)["G_ch"])))
+    return inputs.inner_loop_gain + inputs.acceleration_gain * g_ch
 
 
 #: marker of each printed blade angle (deg) in :func:`blade_angle_characteristics` (greyscale-readable)
@@ -151,7 +289,7 @@ def blade_angle_characteristics(ax=None):
     import matplotlib.pyplot as plt
 
     if ax is None:
-        _, ax = plt.subplots(figsize=(7.5, 4.5))
+        _, ax = plt.subplots(figsize=(7, 4.2))
     t = data.load_table_5_1()
     for a, g in t.groupby("alpha_deg"):
         g = g.sort_values("h_n_cm")
@@ -179,7 +317,7 @@ def skirt_sketch(ax=None):
     from matplotlib.patches import Arc, Rectangle
 
     if ax is None:
-        _, ax = plt.subplots(figsize=(7.5, 4.0))
+        _, ax = plt.subplots(figsize=(7, 3.75))
     ax.set_xlim(-0.3, 10.3)
     ax.set_ylim(-0.6, 5.4)
     ax.set_aspect("equal")
@@ -242,3 +380,53 @@ def point_mass_sketch(ax=None):
     ax.annotate("", xy=(4.0, 4.3), xytext=(4.0, 2.6), arrowprops=dict(arrowstyle="-|>", lw=1.2, color="black"))
     ax.text(4.15, 3.6, r"$\ddot h = A_e \Delta P_c / m$", fontsize=10)
     return ax
+
+
+#: The chapter's claims (the page's claims-and-verdicts table): verdicts from the rows, or argued on the page.
+CLAIMS = (
+    Claim(
+        "§2.2: changing the blade angle shifts the fan's pressure-flow characteristic, so the blade angle controls "
+        "the cushion pressure (Fig 2.2)",
+        rows=("ch2.s2_2.dPc_dalpha",),
+        why="Table 5.1: about 0.09 kPa per degree at the mid heights, so the 20 deg stroke moves P_c by about "
+        "1.8 kPa, nearly the whole operating pressure",
+    ),
+    Claim(
+        "§2.2: the inner loop works if the static gain P_c/alpha is large enough and its time constant small enough",
+        verdict="rebuilt only",
+        section="ch2-bandwidth",
+        why="the gain is ample, the time constant is not: the slowest poles of the identified blocks (12.3 and "
+        "13.2 rad/s, Eqs 7.1-7.2) lie below the heave mode (24-26 rad/s, Eqs 7.10-7.11)",
+    ),
+    Claim(
+        "§2.3.1: when P_A is not scaled, the model's adiabatic stiffness C_B is (l_f/l_m)^-2 in error",
+        rows=("ch2.froude.C_B_error_exponent", "ch2.froude.C_B_required_exponent", "ch2.froude.C_B_error_factor"),
+        errata="errata-ch2-froude",
+        why="the error has the exponent +1: the model's cushion is 5.3 times too stiff at earth gravity, 1.7 times in "
+        "the arm's field of about 3 g; -2 is the exponent of the law C_B must follow",
+    ),
+    Claim(
+        "§2.4: for a rigid skirt the craft-cushion dynamics G_ch is merely the gain A_e/(M_H + M_S)",
+        rows=tuple(G_CH_IDS),
+        why="M_S is not printed and A_e has two readings: 1.5-1.7 g per kPa with everything that heaves, up to "
+        "4.1 g per kPa on the bare hull",
+    ),
+    Claim(
+        "§2.5: a cushion-pressure loop alone is inadequate; feeding back the heave acceleration completes the "
+        "control (Fig 2.6)",
+        verdict="rebuilt only",
+        section="ch2-overall",
+        why="with the rigid-skirt G_ch the acceleration is G_ch times P_c, so its loop is more pressure feedback; "
+        "as drawn the loops attenuate the acceleration below the heave mode and amplify it above, and cannot "
+        "move the heave mode, since the drawing has no path from the craft's motion to its gap",
+    ),
+)
+
+#: The rows of the page's key-results box.
+KEY_ROWS = (
+    "ch2.s2_2.dPc_dalpha",
+    "ch2.G_ch.rigid.total.measured_area",
+    "ch2.G_ch.rigid.total.lift_slope_area",
+    "ch2.froude.C_B_error_exponent",
+    "ch2.froude.C_B_error_factor",
+)

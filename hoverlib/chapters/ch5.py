@@ -1,26 +1,46 @@
-"""Ledger rebuild functions of Chapter 5 (static measurements) and the cushion geometry of §4.1.2.
+"""The Chapter 5 page (static measurements): Table 5.1 against Eq 5.1, the effective area, the hover gap of Eq 5.3.
 
-The Chapter 5 notebook, the ledger test, the scorecard and a what-if run
-(:mod:`hoverlib.book.whatif`) all call these. Every input that a reader may change
-is read when a function runs, through :mod:`hoverlib.thesis.constants` (C_D, C_DO,
-the air density, the cushion length and width; the parameters of the
-``ch05_static_measurements`` notebook in ``data/parameters.csv``), and every
-result is cached with :func:`hoverlib.thesis.parameters.cache`, keyed on the active
-overrides, so ``with parameters.override(c_d=0.6):`` reaches every number
-below.
+The page, the ledger test, the scorecard and a what-if run
+(:mod:`hoverlib.book.whatif`) all call these functions. Every input a reader may
+change (C_D, C_DO, the air density, the cushion length and width: the
+parameters of ``ch05_static_measurements`` in ``data/parameters.csv``) is a field
+of :class:`Inputs`, which each function takes as its first argument; results are
+cached on it. The page's claims and key results are :data:`CLAIMS` and
+:data:`KEY_ROWS`; :func:`heave_stiffness` reads the static heave stiffness off the
+lift of Table 5.1 (§5.1.6).
 """
 
 from __future__ import annotations
 
 import functools
+import math
+from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
 
-from hoverlib.craft import static
-from hoverlib.ledger import rebuilds, register
+from hoverlib.craft import static, static_stiffness
+from hoverlib.ledger import Chapter
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data
-from hoverlib.thesis import parameters as P
+from hoverlib.thesis.parameters import Inputs as PageInputs
+
+
+@dataclass(frozen=True)
+class Inputs(PageInputs):
+    """The Chapter 5 page's inputs (``data/parameters.csv``, notebook ``ch05_static_measurements``)."""
+
+    NOTEBOOK: ClassVar[str] = "ch05_static_measurements"
+    c_d: float
+    rho: float
+    c_do: float
+    cushion_length_m: float
+    cushion_width_m: float
+
+
+LEDGER = Chapter("ch5", Inputs)
+compare = LEDGER.compare
 
 #: How the printed pressures of Table 5.1 are read for the rounding analysis.
 #: The table prints most pressures to 0.01 kPa and drops trailing zeros
@@ -28,16 +48,6 @@ from hoverlib.thesis import parameters as P
 #: for every pressure. The alternative reading ("printed") takes each cell's
 #: own printed decimals (so "0.2" stands for 0.15-0.25 kPa).
 PRESSURE_DECIMALS = 2
-
-
-NOTEBOOK = "ch05_static_measurements"
-
-
-def ledger_ids() -> list[str]:
-    """The ledger rows of the Chapter 5 notebook (:func:`hoverlib.book.whatif.ledger_ids`), in ledger order."""
-    from hoverlib.book.whatif import ledger_ids as rows_of
-
-    return rows_of(NOTEBOOK)
 
 
 def cell_id(h_n_cm: int, alpha_deg: int) -> str:
@@ -71,56 +81,56 @@ def _q_decimals(t: pd.DataFrame) -> np.ndarray:
     return np.maximum(t["Q_m3_s_decimals"].to_numpy(), 2)
 
 
-@P.cache
-def orifice_fit_all() -> static.OrificeFit:
+@functools.cache
+def orifice_fit_all(inputs: Inputs) -> static.OrificeFit:
     """Eq 5.1: least-squares A_o over all 60 cells of Table 5.1."""
     t = table()
-    return static.fit_orifice_area(t["P_L_kPa"], t["P_c_kPa"], t["Q_m3_s"])
+    return static.fit_orifice_area(t["P_L_kPa"], t["P_c_kPa"], t["Q_m3_s"], c_d=inputs.c_d, rho=inputs.rho)
 
 
-@P.cache
-def orifice_fit_robust() -> tuple[static.OrificeFit, tuple[bool, ...]]:
+@functools.cache
+def orifice_fit_robust(inputs: Inputs) -> tuple[static.OrificeFit, tuple[bool, ...]]:
     """Eq 5.1: A_o refitted on the cells that agree with Eq 5.1 within rounding."""
     t = table()
-    fit, use = static.robust_orifice_fit(t, PRESSURE_DECIMALS, _q_decimals(t))
+    fit, use = static.robust_orifice_fit(t, PRESSURE_DECIMALS, _q_decimals(t), c_d=inputs.c_d, rho=inputs.rho)
     return fit, tuple(bool(u) for u in use)
 
 
-@P.cache
-def flow_check(reading: str = "table") -> pd.DataFrame:
+@functools.cache
+def flow_check(inputs: Inputs, reading: str = "table") -> pd.DataFrame:
     """Per-cell comparison of printed Q with Eq 5.1 (robust A_o).
 
     ``reading="table"``: every pressure to 0.01 kPa; ``"printed"``: each cell's own decimals.
     """
     t = table()
-    fit, _ = orifice_fit_robust()
+    fit, _ = orifice_fit_robust(inputs)
     if reading == "table":
         dec: object = PRESSURE_DECIMALS
     elif reading == "printed":
         dec = np.minimum(t["P_L_kPa_decimals"].to_numpy(), t["P_c_kPa_decimals"].to_numpy())
     else:
         raise ValueError(f"reading must be 'table' or 'printed', got {reading!r}")
-    chk = static.flow_rate_check(t, fit.area_m2, dec, _q_decimals(t))
+    chk = static.flow_rate_check(t, fit.area_m2, dec, _q_decimals(t), c_d=inputs.c_d, rho=inputs.rho)
     chk.insert(0, "id", [cell_id(h, a) for h, a in zip(t["h_n_cm"], t["alpha_deg"], strict=True)])
     return chk
 
 
-@P.cache
-def _flow_check_table() -> pd.DataFrame:
-    return flow_check("table").set_index("id")
+@functools.cache
+def _flow_check_table(inputs: Inputs) -> pd.DataFrame:
+    return flow_check(inputs, "table").set_index("id")
 
 
 def _q_rebuilder(rid: str):
-    return lambda: float(_flow_check_table().loc[rid, "Q_rebuilt"])
+    return lambda inputs: float(_flow_check_table(inputs).loc[rid, "Q_rebuilt"])
 
 
 for _h, _a in zip(table()["h_n_cm"], table()["alpha_deg"], strict=True):
-    register(cell_id(_h, _a), _q_rebuilder(cell_id(_h, _a)))
+    LEDGER.register(cell_id(_h, _a), _q_rebuilder(cell_id(_h, _a)))
 
 
-def disagreements() -> pd.DataFrame:
+def disagreements(inputs: Inputs) -> pd.DataFrame:
     """The cells whose printed Q disagrees with Eq 5.1 under either reading of the pressures."""
-    chk, chk_printed = flow_check("table"), flow_check("printed")
+    chk, chk_printed = flow_check(inputs, "table"), flow_check(inputs, "printed")
     bad = ~chk["agrees"] | ~chk_printed["agrees"]
     out = chk.loc[bad, ["id", "Q_printed", "Q_rebuilt", "Q_low", "Q_high"]].copy()
     out["disagrees (0.01 kPa reading)"] = ~chk.loc[bad, "agrees"]
@@ -133,7 +143,7 @@ def disagreements() -> pd.DataFrame:
 WEAK_SPAN = 0.5
 
 
-def flow_rate_resolution() -> pd.DataFrame:
+def flow_rate_resolution(inputs: Inputs) -> pd.DataFrame:
     """How much each flow-rate row can test: the width of its Eq 5.1 interval against its value.
 
     One row per cell of Table 5.1 (index: ledger id) with the printed pressure
@@ -142,7 +152,7 @@ def flow_rate_resolution() -> pd.DataFrame:
     ``weak``: ``span > WEAK_SPAN``.
     """
     t = table()
-    chk = _flow_check_table()
+    chk = _flow_check_table(inputs)
     out = pd.DataFrame(
         {
             "dP_kPa": np.round(t["P_L_kPa"].to_numpy() - t["P_c_kPa"].to_numpy(), 3),
@@ -160,38 +170,38 @@ def flow_rate_resolution() -> pd.DataFrame:
     return out
 
 
-@P.cache
-def leave_one_out_areas() -> np.ndarray:
+@functools.cache
+def leave_one_out_areas(inputs: Inputs) -> np.ndarray:
     """A_o refitted without each of the cells the robust fit uses, one value per such cell (m^2).
 
     Shows how much a row's own printed Q pulls the A_o it is judged against:
     Eq 5.1's least squares ``A_o = sum(Q v) / (C_D sum(v^2))`` with cell i removed.
     """
     t = table()
-    fit, use = orifice_fit_robust()
+    fit, use = orifice_fit_robust(inputs)
     use = np.asarray(use)
-    x = P.get("c_d") * static.orifice_velocity(t["P_L_kPa"].to_numpy() - t["P_c_kPa"].to_numpy())
+    x = inputs.c_d * static.orifice_velocity(t["P_L_kPa"].to_numpy() - t["P_c_kPa"].to_numpy(), inputs.rho)
     q = t["Q_m3_s"].to_numpy()
     sxy, sxx = float(np.sum((q * x)[use])), float(np.sum((x * x)[use]))
     return ((sxy - q * x) / (sxx - x * x))[use]
 
 
-def within_q_rounding_alone() -> int:
+def within_q_rounding_alone(inputs: Inputs) -> int:
     """How many printed Q lie within half a unit of their last digit of Eq 5.1 at the printed pressures as exact."""
-    chk = _flow_check_table()
+    chk = _flow_check_table(inputs)
     return int(np.sum(np.abs(chk["Q_printed"] - chk["Q_rebuilt"]) <= chk["Q_half_unit"] + 1e-12))
 
 
-@rebuilds("ch5.eq5_1.A_o_all")
-def area_all() -> float:
+@LEDGER.rebuilds("ch5.eq5_1.A_o_all")
+def area_all(inputs: Inputs) -> float:
     """A_o (m^2), least squares over all 60 cells."""
-    return orifice_fit_all().area_m2
+    return orifice_fit_all(inputs).area_m2
 
 
-@rebuilds("ch5.eq5_1.A_o")
-def area_robust() -> float:
+@LEDGER.rebuilds("ch5.eq5_1.A_o")
+def area_robust(inputs: Inputs) -> float:
     """A_o (m^2), least squares over the cells consistent with Eq 5.1."""
-    return orifice_fit_robust()[0].area_m2
+    return orifice_fit_robust(inputs)[0].area_m2
 
 
 #: Split between "lower" and the rest of the cushion pressures of Fig 5.3b. The thesis
@@ -204,12 +214,12 @@ LOW_PRESSURE_KPA = 1.0
 LOW_HEIGHT_CM = -2
 
 
-@P.cache
+@functools.cache  # printed data: depends on no parameter
 def effective_area_fits() -> dict[str, static.EffectiveAreaFit]:
     """A_e as the lift/pressure slope, per blade angle and pooled (§5.1.4)."""
     t = table()
     fits = {f"a{a}": static.effective_area(g["P_c_kPa"], g["L_kN"]) for a, g in t.groupby("alpha_deg")}
-    fits["pooled"] = static.effective_area(t["P_c_kPa"], t["L_kN"])
+    fits["pooled"] = static.pooled_effective_area(t)
     low = t["P_c_kPa"] < LOW_PRESSURE_KPA
     fits["pooled_high"] = static.effective_area(t.loc[~low, "P_c_kPa"], t.loc[~low, "L_kN"])
     fits["pooled_low"] = static.effective_area(t.loc[low, "P_c_kPa"], t.loc[low, "L_kN"])
@@ -242,15 +252,15 @@ def effective_area_table() -> pd.DataFrame:
 
 
 def _ae(key: str):
-    return lambda: effective_area_fits()[key].area_m2
+    return lambda inputs: effective_area_fits()[key].area_m2
 
 
 for _k in ("a0", "a5", "a10", "a15", "a20", "pooled_high", "pooled_low"):
-    register(f"ch5.A_e.{_k}", _ae(_k))
+    LEDGER.register(f"ch5.A_e.{_k}", _ae(_k))
 
 
-@rebuilds("ch5.A_e.pooled")
-def area_effective_pooled() -> float:
+@LEDGER.rebuilds("ch5.A_e.pooled")
+def area_effective_pooled(inputs: Inputs) -> float:
     """A_e (m^2) from all 60 cells; the ledger shows it against the measured 1.039 m^2 (status *ambiguous*)."""
     return effective_area_fits()["pooled"].area_m2
 
@@ -280,29 +290,153 @@ def effective_area_readings() -> dict[str, float]:
     }
 
 
-@rebuilds("ch4.cushion_area.L_times_W")
-def cushion_rectangle() -> float:
-    """Cushion length times width (m^2), against the measured area 1.039 m^2 (§4.1.2)."""
-    return constants.get("cushion_length_m") * constants.get("cushion_width_m")
-
-
-@rebuilds("ch5.eq5_3.L_p")
-def perimeter() -> float:
+@LEDGER.rebuilds("ch5.eq5_3.L_p")
+def perimeter(inputs: Inputs) -> float:
     """Cushion perimeter L_p (m) of Eq 5.3, ``2 (L + B_c)`` of the cushion length and width (§4.1.2)."""
-    return static.cushion_perimeter(constants.get("cushion_length_m"), constants.get("cushion_width_m"))
+    return static.cushion_perimeter(inputs.cushion_length_m, inputs.cushion_width_m)
 
 
-@P.cache
-def hover_gaps() -> pd.DataFrame:
+@functools.cache
+def hover_gaps(inputs: Inputs) -> pd.DataFrame:
     """Eq 5.3 hover gap (cm) of every cell of Table 5.1."""
     t = table()
-    h = static.hover_gap(t["Q_m3_s"], t["P_c_kPa"], perimeter())
+    h = static.hover_gap(t["Q_m3_s"], t["P_c_kPa"], perimeter(inputs), c_do=inputs.c_do, rho=inputs.rho)
     out = t[["h_n_cm", "alpha_deg", "P_c_kPa", "Q_m3_s", "L_kN"]].copy()
     out["h_cm"] = 100 * h
     return out
 
 
-@rebuilds("ch5.eq5_3.h_max")
-def hover_gap_max() -> float:
+@LEDGER.rebuilds("ch5.eq5_3.h_max")
+def hover_gap_max(inputs: Inputs) -> float:
     """Largest Eq 5.3 hover gap over Table 5.1 (cm)."""
-    return float(hover_gaps()["h_cm"].max())
+    return float(hover_gaps(inputs)["h_cm"].max())
+
+
+#: The straight-line range of §5.1.4 over which the per-height slopes are compared (P_c >= 0.52 kPa there).
+AE_VARIATION_MAX_HEIGHT_CM = 3
+
+
+def effective_area_variation(max_height_cm: int = AE_VARIATION_MAX_HEIGHT_CM) -> tuple[float, float]:
+    """§5.1.4's "+-10 %" on A_e: half-range (%) of the per-height slopes about their mean, and its standard error.
+
+    One slope of lift on cushion pressure per nominal height (its five blade
+    angles) up to ``max_height_cm``; the standard error from the two extreme
+    slopes'. Over every height the half-range is 45 %: the row is *ambiguous*.
+    """
+    t = table()
+    fits = {int(h): static.effective_area(g["P_c_kPa"], g["L_kN"]) for h, g in t.groupby("h_n_cm")}
+    sel = [f for h, f in fits.items() if h <= max_height_cm]
+    a = np.array([f.area_m2 for f in sel])
+    se = np.array([f.stderr_m2 for f in sel])
+    i, j = int(np.argmax(a)), int(np.argmin(a))
+    mean = float(a.mean())
+    return 100 * (a[i] - a[j]) / 2 / mean, 100 * math.hypot(se[i], se[j]) / 2 / mean
+
+
+LEDGER.register("ch5.s5_1_4.A_e_variation", lambda inputs: effective_area_variation()[0])
+
+
+#: The nominal heights (cm) over which the static heave stiffness is fitted: the five about the height where
+#: the 12 deg craft's lift equals its weight in the arm's field of about 3 g (2.1 kN near h_n = +1.7 cm; the
+#: lift there spans 1.2-2.6 kN, P_c 0.9-2.4 kPa). A choice of this book; 0 to +5 cm or +1 to +4 cm moves the
+#: frequency by under 1 rad/s.
+STIFFNESS_HEIGHTS_CM = (0, 4)
+
+
+@functools.cache
+def heave_stiffness(inputs: Inputs, coordinate: str = "h_n_cm") -> static_stiffness.HeaveStiffness:
+    """§5.1.6: ``-dL/dh`` at the 12 deg mean blade angle of §6.1.2, against the hull height or the hover gap.
+
+    ``coordinate="h_n_cm"``: the nominal (hull) height, the stiffness the hull's
+    heave rides on; ``"h_cm"``: the Eq 5.3 hover gap, Fig 5.8b's abscissa. The
+    mass is the 69.4 kg total (§4.1.1); the heights :data:`STIFFNESS_HEIGHTS_CM`.
+    """
+    tab = table() if coordinate == "h_n_cm" else hover_gaps(inputs)
+    return static_stiffness.heave_stiffness(
+        tab, constants.get("blade_angle_mean_deg"), constants.get("mass_total_kg"), STIFFNESS_HEIGHTS_CM, coordinate
+    )
+
+
+LEDGER.register("ch5.s5_1_6.wn_hull", lambda inputs: heave_stiffness(inputs, "h_n_cm").natural_frequency)
+LEDGER.register("ch5.s5_1_6.wn_gap", lambda inputs: heave_stiffness(inputs, "h_cm").natural_frequency)
+
+
+def stiffness_table(inputs: Inputs) -> pd.DataFrame:
+    """The two readings of the static heave stiffness at 12 deg: stiffness and ``sqrt(k/m)``, with standard errors."""
+    rows = {}
+    for coord, label in (("h_n_cm", "lift against hull height h_n (Fig 5.8a)"),
+                         ("h_cm", "lift against hover gap h (Fig 5.8b)")):  # fmt: skip
+        k = heave_stiffness(inputs, coord)
+        rows[label] = {"k (kN/m)": f"{k.stiffness_n_m / 1e3:.0f} ± {k.stderr_n_m / 1e3:.0f}",
+                       "sqrt(k/m) (rad/s)": f"{k.natural_frequency:.0f} ± {k.frequency_stderr:.0f}"}  # fmt: skip
+    out = pd.DataFrame(rows).T
+    out.index.name = f"12°, h_n {STIFFNESS_HEIGHTS_CM[0]:+d} to {STIFFNESS_HEIGHTS_CM[1]:+d} cm, m = 69.4 kg"
+    return out
+
+
+#: Every printed flow rate of Table 5.1, as ledger ids.
+FLOW_IDS = tuple(cell_id(h, a) for h, a in zip(table()["h_n_cm"], table()["alpha_deg"], strict=True))
+
+#: The chapter's claims (the page's claims-and-verdicts table): verdicts from the rows, or argued in the errata.
+CLAIMS = (
+    Claim(
+        "§5.1.2: the flow rates of Table 5.1 follow from the loop-to-cushion pressure drop by Eq 5.1 with C_D = 0.5",
+        rows=FLOW_IDS,
+        errata="errata-t5-1-q-h5-a20",
+        why="one orifice area (A_o = 240 cm², fitted) gives every printed Q within the rounding of its pressures "
+        "but two; a check of the thesis's arithmetic, not of Eq 5.1 as physics",
+    ),
+    Claim(
+        "Eq 5.1 as printed: Q is C_D A_o times the square root of 2 (P_L - P_c)",
+        verdict="misprint",
+        errata="errata-ch5-eq5-1-density",
+        why="the air density is missing: only the root of 2 (P_L - P_c)/rho makes a flow rate, the form of Eq 5.3 "
+        "and Appendix C",
+    ),
+    Claim(
+        "§5.1.4: lift against cushion pressure is a straight line whose slope is the effective area A_e",
+        rows=("ch5.A_e.pooled",),
+        errata="errata-ch5-effective-area",
+        why="the line holds (slope 1.161 ± 0.016 m², the five blade angles alike), but it is 12 % above the "
+        "measured cushion area 1.039 m² that the thesis also calls A_e",
+    ),
+    Claim(
+        "§5.1.4: A_e tends to decrease at the lower pressures (lower heave heights)",
+        verdict="ambiguous",
+        errata="errata-ch5-low-pressure-heights",
+        why="the lowest pressures are at the highest heights; below 1 kPa the slope is lower by only 1.3 standard "
+        "errors, at the lowest heights it is higher",
+    ),
+    Claim(
+        "§5.1.4 (ref. 60): A_e varies by ±10 % from the mean over the heave travel",
+        rows=("ch5.s5_1_4.A_e_variation",),
+        why="5.7 ± 3.2 % over the heights where the straight line holds, 45 % over all twelve: the range the thesis "
+        "means is not stated",
+    ),
+    Claim(
+        "§5.1.5, Eq 5.3: the hover gap follows from the leakage flow by the orifice law, with C_DO = 0.61",
+        rows=("ch5.eq5_3.L_p", "ch5.eq5_3.h_max"),
+        errata="errata-ch5-eq5-3-root",
+        why="as printed the root also covers C_DO L_p and gives no length; with it outside, the gaps are 0-1.35 cm, "
+        "so the skirt takes up almost all of the nominal height",
+    ),
+    Claim(
+        "§5.1.6: the heave characteristic is lift against the hover gap (Fig 5.8b), not against nominal height",
+        rows=("ch5.s5_1_6.wn_hull", "ch5.s5_1_6.wn_gap"),
+        section="ch5-heave-stiffness",
+        why="for the hull's heave the stiffness is the slope against the hull's height: 36 kN/m at the 12 deg trim, "
+        "a heave frequency of 23 rad/s with the 69.4 kg, where Eq 7.10 puts the heave mode (24.0); against the gap "
+        "it is ten times stiffer",
+    ),
+)
+
+#: The rows of the page's key-results box.
+KEY_ROWS = (
+    "ch5.eq5_1.A_o",
+    "ch5.t5_1.Q.h+5.a20",
+    "ch5.t5_1.Q.h+6.a5",
+    "ch5.A_e.pooled",
+    "ch5.s5_1_4.A_e_variation",
+    "ch5.eq5_3.h_max",
+    "ch5.s5_1_6.wn_hull",
+)

@@ -10,14 +10,12 @@ with the pressures in Pa and rho in kg/m^3 (Eq 5.3 and Appendix C print the
 ``/rho``). Because A_o is fitted to Table 5.1, the rebuilt flow rates do not
 depend on the value of rho chosen; the fitted A_o scales as ``sqrt(rho)``.
 
-Defaults are read at call time
-------------------------------
-An argument ``c_d``, ``c_do`` or ``rho`` left as ``None`` takes the current
-value of its constant, ``hoverlib.thesis.constants.get("C_D")``, ``get("C_DO")``,
-``get("rho_air_kg_m3")``, when the function is *called*, not when this module
-is imported. So ``with hoverlib.thesis.parameters.override(c_d=0.6):`` reaches every
-function here, and the Chapter 5 rebuilds (:mod:`hoverlib.chapters.ch5`)
-behind the ledger.
+Coefficients and density
+------------------------
+An argument ``c_d``, ``c_do`` or ``rho`` left as ``None`` takes the thesis's
+value from ``data/constants.csv`` (``C_D`` 0.5, §5.1.2; ``C_DO`` 0.61, §5.1.5;
+``rho_air_kg_m3`` 1.225, ISA: the thesis states none). A page whose reader may
+change them passes its inputs' values (:mod:`hoverlib.chapters.ch5`).
 """
 
 from __future__ import annotations
@@ -28,7 +26,7 @@ import numpy as np
 import pandas as pd
 from scipy import interpolate, optimize, stats
 
-from hoverlib.thesis import constants
+from hoverlib.thesis import constants, data
 
 __all__ = [
     "orifice_velocity",
@@ -40,9 +38,13 @@ __all__ = [
     "robust_orifice_fit",
     "EffectiveAreaFit",
     "effective_area",
+    "pooled_effective_area",
     "cushion_perimeter",
     "hover_gap",
     "PcMap",
+    "printed_q_decimals",
+    "consistent_flow_rates",
+    "consistent_hover_gaps",
 ]
 
 
@@ -88,7 +90,7 @@ def _arr(name: str, x: object) -> np.ndarray:
 def orifice_velocity(dp_kpa: object, rho: float | None = None) -> np.ndarray:
     """Bernoulli jet velocity ``sqrt(2 dP / rho)`` in m/s for a pressure drop in kPa.
 
-    ``rho`` in kg/m^3; ``None`` reads ``constants.get("rho_air_kg_m3")`` now.
+    ``rho`` in kg/m^3; ``None`` is the ISA value of ``data/constants.csv``.
 
     Raises
     ------
@@ -114,7 +116,7 @@ def flow_rate(
     """Flow rate through the loop-to-cushion feed orifices, Eq 5.1 (with the density restored).
 
     ``Q = C_D A_o sqrt(2 (P_L - P_c) / rho)``, pressures in kPa, Q in m^3/s.
-    ``c_d`` and ``rho`` default to ``constants.get("C_D")`` and ``get("rho_air_kg_m3")`` at call time.
+    ``c_d`` and ``rho`` default to the thesis's C_D and the ISA density (``data/constants.csv``).
 
     Raises
     ------
@@ -157,7 +159,7 @@ def fit_orifice_area(
 
     Eq 5.1 is linear in A_o: ``Q_i = (C_D v_i) A_o`` with ``v_i = sqrt(2 dP_i / rho)``,
     so the estimate is ``A_o = sum(Q_i v_i) / (C_D sum(v_i^2))`` (``numpy.linalg.lstsq``).
-    ``c_d`` and ``rho`` default to their constants at call time (the fit scales as ``sqrt(rho) / C_D``).
+    ``c_d`` and ``rho`` default to the thesis's values (the fit scales as ``sqrt(rho) / C_D``).
     """
     c_d = _coefficient("C_D", c_d, "C_D")
     pl, pc, q = _arr("P_L", p_loop_kpa), _arr("P_c", p_cushion_kpa), _arr("Q", q_m3_s)
@@ -341,6 +343,18 @@ def effective_area(p_cushion_kpa: object, lift_kn: object) -> EffectiveAreaFit:
     return EffectiveAreaFit(float(r.slope), float(r.stderr), float(r.intercept), int(pc.size), float(r.rvalue))
 
 
+def pooled_effective_area(table: pd.DataFrame | None = None) -> EffectiveAreaFit:
+    """The effective area of §5.1.4 pooled over every cell of Table 5.1 (or of ``table``): :func:`effective_area`.
+
+    The slope of lift against cushion pressure over the 60 cells, 1.16 m^2; the
+    measured cushion area is 1.039 m^2 (§4.1.2), which Chapter 6 and Appendix F
+    call A_e (the Errata discuss the two readings).
+    """
+    t = data.load_table_5_1() if table is None else table
+    _columns(t, {"P_c_kPa", "L_kN"})
+    return effective_area(t["P_c_kPa"], t["L_kN"])
+
+
 def cushion_perimeter(length_m: float, width_m: float) -> float:
     """Perimeter L_p of a rectangular cushion footprint, ``2 (L + W)`` in m.
 
@@ -366,7 +380,7 @@ def hover_gap(
     In the static test the craft is locked, so ``Q_o = Q_i = Q`` (§5.1.5). As printed,
     the square root of Eq 5.3 also covers ``C_DO L_p``; that is not a length (see the
     Errata), and the dimensionally right form above is used. ``c_do`` and ``rho``
-    default to ``constants.get("C_DO")`` and ``get("rho_air_kg_m3")`` at call time.
+    default to the thesis's C_DO and the ISA density (``data/constants.csv``).
 
     Raises
     ------
@@ -453,3 +467,69 @@ class PcMap:
         if vals[i] == 0:
             return float(hs[i])
         return float(optimize.brentq(lambda h: float(self(alpha_deg, h)) - p_cushion_kpa, hs[i], hs[i + 1]))
+
+
+# --------------------------------------------------------------------------- Table 5.1 read through Eqs 5.1 and 5.3
+
+
+def printed_q_decimals(table: pd.DataFrame) -> np.ndarray:
+    """The decimals of each printed Q of Table 5.1 (column ``Q_m3_s_decimals``), at least 2.
+
+    A printed Q of "0" is read at the table's flow resolution, 0.01 m^3/s.
+
+    Raises
+    ------
+    ValueError
+        if ``table`` lacks ``Q_m3_s_decimals`` (load it with ``with_decimals=True``).
+    """
+    _columns(table, {"Q_m3_s_decimals"})
+    return np.maximum(table["Q_m3_s_decimals"].to_numpy(), 2)
+
+
+def consistent_flow_rates(
+    table: pd.DataFrame,
+    pressure_decimals: object = 2,
+    c_d: float | None = None,
+    rho: float | None = None,
+) -> np.ndarray:
+    """Eq 5.1's flow rate of every cell of Table 5.1 at the A_o of the cells consistent with it (m^3/s).
+
+    The A_o of :func:`robust_orifice_fit` (pressures read to ``pressure_decimals``,
+    the printed Q to :func:`printed_q_decimals`), put back into Eq 5.1
+    (:func:`flow_rate`) at every cell's printed pressures: the flow rate a
+    misprinted Q should have been. ``c_d`` and ``rho`` default to the thesis's C_D and
+    the ISA density.
+
+    Raises
+    ------
+    ValueError
+        as :func:`robust_orifice_fit` and :func:`printed_q_decimals`.
+    """
+    q_dec = printed_q_decimals(table)
+    fit, _ = robust_orifice_fit(table, pressure_decimals, q_dec, c_d=c_d, rho=rho)
+    return flow_rate(table["P_L_kPa"], table["P_c_kPa"], fit.area_m2, c_d, rho)
+
+
+def consistent_hover_gaps(
+    table: pd.DataFrame,
+    perimeter_m: float,
+    pressure_decimals: object = 2,
+    c_d: float | None = None,
+    c_do: float | None = None,
+    rho: float | None = None,
+) -> pd.DataFrame:
+    """Eq 5.3 hover gap of every cell of Table 5.1 with the flow rate of Eq 5.1 (:func:`consistent_flow_rates`).
+
+    A misprinted Q (the cell h_n = +5, alpha = 20 prints 0.185 for about
+    0.48 m^3/s) would give a false gap; Eq 5.1's Q does not. Columns
+    ``h_n_cm``, ``alpha_deg``, ``P_c_kPa`` and the gap ``h_cm`` (cm).
+
+    Raises
+    ------
+    ValueError
+        as :func:`consistent_flow_rates` and :func:`hover_gap`.
+    """
+    q = consistent_flow_rates(table, pressure_decimals, c_d, rho)
+    out = table[["h_n_cm", "alpha_deg", "P_c_kPa"]].copy()
+    out["h_cm"] = 100 * hover_gap(q, table["P_c_kPa"].to_numpy(), perimeter_m, c_do, rho)
+    return out

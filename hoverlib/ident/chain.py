@@ -2,7 +2,7 @@
 
 The thesis identifies ``G_alphaL`` (Eq 7.2) and ``G_LC`` (Eq 7.3) from one servo
 step with blade angle, loop pressure and cushion pressure recorded together,
-``G_alpha`` known (section 7.1.1). :func:`fit_chain` is that fit; it takes the
+``G_alpha`` known (section 7.1.1). :func:`~hoverlib.ident.fit_chain` is that fit; it takes the
 same :class:`~hoverlib.ident.experiment.Experiment` as :func:`hoverlib.ident.fit_tf`
 and returns the same fields, with the block models and their covariance.
 """
@@ -18,18 +18,20 @@ import control
 import numpy as np
 
 from hoverlib import lti
+from hoverlib.ident.costs import check_trace_weights
 from hoverlib.ident.experiment import Experiment
-from hoverlib.ident.fit import (
+from hoverlib.ident.parametrisation import Parametrisation, check_orders
+from hoverlib.ident.problem import (
     Trace,
     check_data,
     check_method,
     check_samples,
-    check_trace_weights,
+    flag_stability_bound,
     minimise,
     resolve_holds,
 )
-from hoverlib.ident.parametrisation import Parametrisation, check_orders
 from hoverlib.ident.start_estimate import stabilise, start_estimate
+from hoverlib.ident.summary import FitSummary, model_quantities, summarise
 from hoverlib.ident.uncertainty import Estimate, covariance, cramer_rao_cov, delta_method
 from hoverlib.lti.factors import ZPK
 
@@ -38,7 +40,7 @@ __all__ = ["ChainFitResult", "fit_chain"]
 
 @dataclass
 class ChainFitResult:
-    """Result of :func:`fit_chain`.
+    """Result of :func:`~hoverlib.ident.fit_chain`.
 
     Attributes
     ----------
@@ -51,7 +53,7 @@ class ChainFitResult:
     cost : float
         ``J`` of Eq 3.13 over the recorded traces.
     nfev, success, method, x, cov, noise_sd, x0, message, nit, raw
-        As in :class:`FitResult`; ``x`` stacks the unknown blocks' parameters in block order.
+        As in :class:`~hoverlib.ident.FitResult`; ``x`` stacks the unknown blocks' parameters in block order.
     start_blocks : list of control.TransferFunction
         The start model of each block.
     start_cost : float
@@ -87,7 +89,7 @@ class ChainFitResult:
 
     @property
     def estimate(self) -> Estimate:
-        """:class:`Estimate` of the fit; its model is the list of block ZPKs."""
+        """:class:`~hoverlib.ident.Estimate` of the fit; its model is the list of block ZPKs."""
         return Estimate(self.x, self.cov, self._model_at)
 
     def sd(self, quantity: Callable[[list], float]) -> float:
@@ -111,27 +113,76 @@ class ChainFitResult:
             noise_sd = [self.experiment.noise_sd[k] for k in self.outputs_of if k is not None]
         return Estimate(xt, cramer_rao_cov(predict, self._traces, xt, noise_sd), model_at)
 
-    def plot(self, *, ax=None, title: str | None = None):
+    def block_name(self, b: int) -> str:
+        """``"G_<b+1>"``, with the trace recorded after block ``b`` if any (``"G_2 (p_L)"``)."""
+        k = self.outputs_of[b] if b < len(self.outputs_of) else None
+        return f"G_{b + 1}" + (f" ({k})" if k is not None else "")
+
+    @property
+    def names(self) -> list[str]:
+        """The name of each entry of ``x``: the block, then its parameter (``"G_2 (p_L): ln zeta_1"``)."""
+        return [f"{self.block_name(b)}: {n}" for b in sorted(self.parametrisations)
+                for n in self.parametrisations[b].names()]  # fmt: skip
+
+    def summary(self, level: float = 0.95) -> FitSummary:
+        """Each identified block in its user's terms, with s.d. and confidence intervals (as
+        :meth:`~hoverlib.ident.FitResult.summary`).
+
+        The quantities of every unknown block (DC gain, real poles and zeros, ``omega_n`` and
+        ``zeta`` of each pair), named after the block; the known blocks are not estimated.
+        """
+        unknown = sorted(self.parametrisations)
+
+        def quantities(blocks: list) -> dict:
+            out: dict = {}
+            for b in unknown:
+                out.update(model_quantities(ZPK(*blocks[b]), prefix=f"{self.block_name(b)}: "))
+            return out
+
+        return summarise(self.estimate, quantities, self.names, level=level, success=self.success,
+                         message=self.message)  # fmt: skip
+
+    def residuals(self) -> list[np.ndarray]:
+        """Measured minus model output after each recorded block (Eq 3.9)."""
+        names = [k for k in self.outputs_of if k is not None]
+        return [self.experiment.traces[k] - ym for k, ym in zip(names, self.outputs(), strict=True)]
+
+    def plot(self, *, ax=None, title: str | None = None, residuals: bool = False):
         """The recorded traces (markers) and the identified chain's outputs (lines) on one axis.
 
         Each trace has its own marker and line style, so that the figure reads in greyscale.
+        With ``residuals=True`` a second axis below shows each trace's residual (measured
+        minus model, Eq 3.9); ``ax`` is then a pair of axes, and the pair is returned.
         """
         import matplotlib.pyplot as plt
 
         if ax is None:
-            _, ax = plt.subplots(figsize=(8, 4))
+            if residuals:
+                _, ax = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+            else:
+                _, ax = plt.subplots(figsize=(8, 4))
+        main, res_ax = (ax[0], ax[1]) if residuals else (ax, None)
         e = self.experiment
         names = [k for k in self.outputs_of if k is not None]
         marks, styles = ".x+12", ["-", "--", "-.", ":", (0, (5, 1))]  # each trace its own: readable in greyscale
         for i, (k, ym) in enumerate(zip(names, self.outputs(), strict=True)):
             kind = "surrogate record" if e.surrogate else "record"
-            ax.plot(e.t, e.traces[k], marks[i % len(marks)], ms=2 if i == 0 else 3, markevery=1 if i == 0 else 5,
-                    color=f"C{i}", alpha=0.5, label=f"{k}, {kind}")  # fmt: skip
-            ax.plot(e.t, ym, ls=styles[i % len(styles)], lw=1.2, color=f"C{i}", label=f"{k}, identified chain")
-        ax.set_xlabel("time t (s)")
-        ax.legend(fontsize=7, loc="best")
+            main.plot(e.t, e.traces[k], marks[i % len(marks)], ms=2 if i == 0 else 3, markevery=1 if i == 0 else 5,
+                      color=f"C{i}", alpha=0.5, label=f"{k}, {kind}")  # fmt: skip
+            main.plot(e.t, ym, ls=styles[i % len(styles)], lw=1.2, color=f"C{i}", label=f"{k}, identified chain")
+            if res_ax is not None:
+                res_ax.plot(e.t, e.traces[k] - ym, marks[i % len(marks)], ms=2, markevery=1 if i == 0 else 5,
+                            color=f"C{i}", label=f"{k}, residual")  # fmt: skip
+        main.legend(fontsize=7, loc="best")
         if title:
-            ax.set_title(title)
+            main.set_title(title)
+        if res_ax is None:
+            main.set_xlabel("time t (s)")
+            return main
+        res_ax.axhline(0.0, color="k", lw=0.6)
+        res_ax.set_ylabel("residual")
+        res_ax.set_xlabel("time t (s)")
+        res_ax.legend(fontsize=7, loc="best")
         return ax
 
     _recorded: Any = None
@@ -154,7 +205,7 @@ def _chain_model(pars: Mapping[int, Parametrisation], fixed: Mapping[int, Any], 
 
 
 class _LazyZPK:
-    """Zeros, poles and gain as lists (the fast path), convertible to :class:`ZPK` on demand."""
+    """Zeros, poles and gain as lists (the fast path), convertible to :class:`~hoverlib.lti.factors.ZPK` on demand."""
 
     __slots__ = ("zeros", "poles", "gain")
 
@@ -165,7 +216,7 @@ class _LazyZPK:
         return iter((self.zeros, self.poles, self.gain))
 
     def printed(self):
-        """The printed factors (as :meth:`hoverlib.lti.factors.ZPK.printed`)."""
+        """The linear and quadratic factors (as :meth:`hoverlib.lti.factors.ZPK.printed`)."""
         return ZPK(*self).printed()
 
     @property
@@ -235,7 +286,7 @@ def fit_chain(
     known : dict, optional
         ``{block index: TransferFunction}`` of blocks held fixed (e.g. ``{0: G_alpha}``).
     method, parametrisation, trace_weights, hold, options
-        As in :func:`fit_tf` (``trace_weights``: one per block).
+        As in :func:`~hoverlib.ident.fit_tf` (``trace_weights``: one per block).
     x0 : dict, optional
         ``{block index: TransferFunction}`` start models of unknown blocks. A block
         without one gets the SRIVC start from its own output trace, driven by the model
@@ -332,6 +383,12 @@ def fit_chain(
         return np.concatenate([tr.sw * scale * (tr.y - ym) for tr, ym in zip(traces, predict(x), strict=True)])
 
     fit = minimise(method, residuals, xs, options, J0)
+    bound, i, duration = [], 0, float(experiment.t[-1] - experiment.t[0])
+    for b in unknown:
+        n = pars[b].size
+        bound += [f"block {b}: {m}" for m in pars[b].at_stability_bound(fit["x"][i : i + n], duration)]
+        i += n
+    flag_stability_bound(fit, bound)
     cov, sd = covariance(predict, traces, fit["x"])
     zpks = [ZPK(*m) for m in model_at(fit["x"])]
     blocks = [zp.tf() if b not in known else blocks[b] for b, zp in enumerate(zpks)]

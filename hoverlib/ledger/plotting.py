@@ -27,6 +27,15 @@ of one axes that share a marker and a line style must differ clearly in
 lightness (:func:`greyscale_problems`). Either rule broken raises
 ``ValueError`` naming the axes and the lines.
 
+Figures are saved for the width they are shown at: a PNG at :data:`DENSITY`
+times the CSS pixel density (:data:`DPI` dots per inch, so that a figure of 7
+inches is declared 672 CSS pixels wide and drawn with 1344), and no text below
+:data:`MIN_FONT_PT` points at that size (smaller text is raised to it). The
+page declares the drawn width (the book's extension reads it from the PNG) and
+links the image to its full-size file. A figure wider than the text column
+(:data:`COLUMN_INCHES`) is shrunk by the browser, and its text with it: draw it
+narrower, or stack its panels.
+
 Only text (the caption) and the PNG go into the notebook, so nbval compares
 the caption and never the pixels.
 """
@@ -35,12 +44,34 @@ from __future__ import annotations
 
 import base64
 import io
+import math
 import re
+import struct
 
 from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 
-__all__ = ["EVIDENCE", "caption_text", "greyscale_problems", "figure", "thesis_figure"]
+__all__ = [
+    "EVIDENCE",
+    "DENSITY",
+    "DPI",
+    "MIN_FONT_PT",
+    "COLUMN_INCHES",
+    "caption_text",
+    "greyscale_problems",
+    "readable_text",
+    "figure",
+    "thesis_figure",
+]
+
+#: device pixels per CSS pixel of a saved PNG (a 2x, "retina", image)
+DENSITY = 2
+#: dots per inch of a saved PNG: CSS's 96 pixels per inch at DENSITY, so points in the figure are points on the page
+DPI = 96 * DENSITY
+#: the smallest text a figure may carry, in points at its drawn (declared) size
+MIN_FONT_PT = 9.0
+#: the width of the book's text column at a 1280 px window, in inches at 96 CSS px per inch (672 px)
+COLUMN_INCHES = 7.0
 
 EVIDENCE = {
     "thesis data": "rebuilt from the thesis's data",
@@ -83,6 +114,52 @@ def greyscale_problems(fig: Figure) -> list[str]:
     return problems
 
 
+def readable_text(fig: Figure, min_pt: float = MIN_FONT_PT) -> float:
+    """Raise every visible text of ``fig`` below ``min_pt`` points to ``min_pt``; return the smallest size left."""
+    from matplotlib.text import Text
+
+    sizes = []
+    for t in fig.findobj(Text):
+        if not t.get_visible() or not t.get_text().strip():
+            continue
+        if t.get_fontsize() < min_pt:
+            t.set_fontsize(min_pt)
+        sizes.append(float(t.get_fontsize()))
+    return min(sizes) if sizes else min_pt
+
+
+#: the PNG text chunk that records the smallest text of a drawing, in points (the book's extension reads it)
+FONT_KEY = "hoverlib:min-font-pt"
+
+
+def _png(fig: Figure, smallest: float | None = None) -> bytes:
+    buf = io.BytesIO()
+    # the smallest text goes into the PNG (never compared by nbval), not into the compared caption text
+    meta = {FONT_KEY: f"{math.floor(10 * smallest + 1e-6) / 10:.1f}"} if smallest else None
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata=meta)  # tight, as the inline backend
+    return buf.getvalue()
+
+
+def _drawn(fig: Figure) -> tuple[bytes, float]:
+    """The PNG of ``fig`` with no text below what reads at 9 pt as shown, and its smallest text (pt).
+
+    A figure up to a third wider than the column is shown shrunk to it (still above
+    three quarters of its drawn width), so its text is drawn larger by as much;
+    larger text can widen the drawing, so the width is measured again.
+    """
+    smallest = readable_text(fig)
+    png = _png(fig)
+    for _ in range(3):
+        width_in = struct.unpack(">I", png[16:20])[0] / DPI
+        # rounded up to a tenth of a point, so that the text shown is never a rounding below MIN_FONT_PT
+        need = math.ceil(10 * MIN_FONT_PT * min(max(width_in / COLUMN_INCHES, 1.0), 4 / 3)) / 10
+        if smallest >= need:
+            break
+        smallest = readable_text(fig, need)
+        png = _png(fig)
+    return _png(fig, smallest), smallest
+
+
 def _check_figure(fig: Figure) -> None:
     if not isinstance(fig, Figure):
         raise ValueError(f"expected a matplotlib Figure, got {type(fig).__name__}")
@@ -123,14 +200,13 @@ def _show(fig: Figure, caption: str, name: str, alt: str | None, item: str | Non
     if "\n" in caption or "```" in caption:
         raise ValueError("a caption is one paragraph without code fences")
     alt = (alt or re.sub(r"[*_`$\\{}]", "", caption)).replace("\n", " ")
-    options = [f":name: {name}", f":alt: {alt}"]
+    png_bytes, _ = _drawn(fig)
+    options = [f":name: {name}", f":alt: {alt}", f":density: {DENSITY}"]
     if item:
         options.insert(1, f":item: {item}")
         options.insert(2, f":evidence: {evidence}")
     directive = "```{hoverlib-figure}\n" + "\n".join(options) + "\n" + caption + "\n```"
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight")  # as the inline backend does, whatever its configuration
-    png = base64.b64encode(buf.getvalue()).decode("ascii")
+    png = base64.b64encode(png_bytes).decode("ascii")
     display({"image/png": png, "text/plain": repr(fig)}, raw=True)
     plt.close(fig)  # shown once, here; the inline backend would show it again at the end of the cell
     display({"text/markdown": directive, "text/plain": caption}, raw=True)

@@ -2,19 +2,19 @@
 
 The thesis (§9.1, Table 9.1) judges its controlled craft against the *Not-to-Exceed*
 curves of ISO 2631 (1974, Fig 9.1). This module holds them as functions over arrays:
-:func:`iso2631_1974_fdp` (the fatigue-decreased proficiency boundary),
-:func:`iso2631_1974_exposure_limit` (twice it) and :func:`iso2631_1974_reduced_comfort`
-(it divided by 3.15), 1-80 Hz and 1 min - 24 h, and :func:`allowable_exposure_1974`,
+:func:`~hoverlib.ride.iso2631_1974_fdp` (the fatigue-decreased proficiency boundary),
+:func:`~hoverlib.ride.iso2631_1974_exposure_limit` (twice it) and :func:`~hoverlib.ride.iso2631_1974_reduced_comfort`
+(it divided by 3.15), 1-80 Hz and 1 min - 24 h, and :func:`~hoverlib.ride.allowable_exposure_1974`,
 the exposure time a measured one-third-octave spectrum
-(:func:`hoverlib.ride.third_octave.third_octave_spectrum`) allows.
+(:func:`hoverlib.ride.third_octave_spectrum`) allows.
 
 The curves are stored as their nine 4-8 Hz levels (``data/iso2631_1974_fdp_levels.csv``)
 and the shape the standard gives them (flat 4-8 Hz, rising as ``f**-0.5`` below 4 Hz
 and as ``f`` above 8 Hz). **Provenance:** no public copy of the 1974 standard's table
-could be found (``data/README.md`` lists the searches); the levels are the book's
+could be found (``data/README.md`` lists the searches); the levels are a
 transcription of the standard's table and are unverified, except where the
-``public_check`` column says a located public source agrees. The Chapter 9 page says so
-beside every result that uses them. Below 1 Hz the 1974 curves do not apply; the
+``public_check`` column cites a document that states the level; a result that uses them
+should say so. Below 1 Hz the 1974 curves do not apply; the
 standard that replaced them is :mod:`hoverlib.ride.iso2631_1997`.
 
 Units: frequencies in Hz (``f_hz``), accelerations in m/s^2 rms, exposures in hours
@@ -25,13 +25,14 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from hoverlib.ride.checks import check_array, check_positive
+from hoverlib.ride.third_octave import ThirdOctaveSpectrum, third_octave_from_psd, third_octave_spectrum
 from hoverlib.tables import Column, Schema, load_schema
 
 __all__ = [
@@ -45,6 +46,7 @@ __all__ = [
     "iso2631_1974_reduced_comfort",
     "AllowableExposure",
     "allowable_exposure_1974",
+    "assess_1974",
 ]
 
 #: Frequency range of the 1974 curves (Hz): one-third-octave centres 1 to 80 Hz.
@@ -88,7 +90,7 @@ def load_iso2631_1974_levels(path: str | Path | None = None) -> pd.DataFrame:
 
     Columns ``exposure`` (as the standard labels it, "24 h" .. "1 min"),
     ``exposure_h``, ``a_flat_m_s2`` (rms, vertical a_z) and ``public_check``
-    (whether a located public source agrees; see ``data/README.md``).
+    (the document that states the level, or ``unverified``; see ``data/README.md``).
 
     Raises
     ------
@@ -147,12 +149,12 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
     ``f**-0.5`` (3 dB per octave) below 4 Hz and as ``f`` (6 dB per octave)
     above 8 Hz. Its 4-8 Hz level is tabulated for the nine exposure times
     24 h, 16 h, 8 h, 4 h, 2.5 h, 1 h, 25 min, 16 min and 1 min
-    (:func:`load_iso2631_1974_levels`); **between tabulated exposure times the
+    (:func:`~hoverlib.ride.load_iso2631_1974_levels`); **between tabulated exposure times the
     level is interpolated log-log** (linear in ``log a`` against ``log T``), as
     the standard's curves are drawn on logarithmic axes.
 
-    The levels are the book's transcription of the 1974 table, not verified
-    against a public copy except where ``public_check`` says so (see the
+    The levels are a transcription of the 1974 table, unverified except
+    where ``public_check`` cites a document that states them (see the
     module docstring).
 
     Parameters
@@ -171,14 +173,14 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
     ------
     ValueError
         For a frequency outside 1-80 Hz (the 1974 curves do not apply below
-        1 Hz; use :func:`hoverlib.ride.iso2631_1997.wf`), an exposure outside 1 min - 24 h, or NaN.
+        1 Hz; use :func:`hoverlib.ride.wf`), an exposure outside 1 min - 24 h, or NaN.
 
     Examples
     --------
-    >>> from hoverlib import iso2631_1974
-    >>> float(iso2631_1974.iso2631_1974_fdp(6.3, 8.0))
+    >>> from hoverlib import ride
+    >>> float(ride.iso2631_1974_fdp(6.3, 8.0))
     0.315
-    >>> float(iso2631_1974.iso2631_1974_fdp(1.0, 8.0))  # twice the 4-8 Hz level at 1 Hz
+    >>> float(ride.iso2631_1974_fdp(1.0, 8.0))  # twice the 4-8 Hz level at 1 Hz
     0.63
     """
     f = _check_f_1974(f_hz)
@@ -192,7 +194,7 @@ def iso2631_1974_fdp(f_hz: object, exposure_h: object) -> np.ndarray:
 def iso2631_1974_exposure_limit(f_hz: object, exposure_h: object) -> np.ndarray:
     """ISO 2631:1974 exposure limit: twice (+6 dB) the fatigue-decreased proficiency boundary (m/s^2 rms).
 
-    Same arguments, ranges and errors as :func:`iso2631_1974_fdp`.
+    Same arguments, ranges and errors as :func:`~hoverlib.ride.iso2631_1974_fdp`.
     """
     return EXPOSURE_LIMIT_FACTOR * iso2631_1974_fdp(f_hz, exposure_h)
 
@@ -200,7 +202,7 @@ def iso2631_1974_exposure_limit(f_hz: object, exposure_h: object) -> np.ndarray:
 def iso2631_1974_reduced_comfort(f_hz: object, exposure_h: object) -> np.ndarray:
     """ISO 2631:1974 reduced-comfort boundary: the fatigue-decreased proficiency boundary / 3.15 (-10 dB).
 
-    Same arguments, ranges and errors as :func:`iso2631_1974_fdp`.
+    Same arguments, ranges and errors as :func:`~hoverlib.ride.iso2631_1974_fdp`.
     """
     return iso2631_1974_fdp(f_hz, exposure_h) / REDUCED_COMFORT_DIVISOR
 
@@ -227,7 +229,9 @@ class AllowableExposure:
         limit, NaN above range), ``below_range``, ``above_range``.
     excluded_f_hz : tuple of float
         Bands outside 1-80 Hz that the 1974 curves do not cover (never silently
-        dropped: listed here, and the page says so).
+        dropped: listed here).
+    spectrum : ThirdOctaveSpectrum or None
+        The one-third-octave spectrum assessed, when :func:`~hoverlib.ride.assess_1974` computed it.
     """
 
     hours: float
@@ -237,6 +241,24 @@ class AllowableExposure:
     boundary: str
     bands: pd.DataFrame = field(repr=False)
     excluded_f_hz: tuple[float, ...] = ()
+    spectrum: ThirdOctaveSpectrum | None = field(default=None, repr=False)
+
+    def plot(self, ax=None):  # noqa: ANN001, ANN201 (matplotlib)
+        """The assessed band rms (markers) against the boundary at the allowed exposure (line); returns the axes."""
+        import matplotlib.pyplot as plt
+
+        ax = plt.gca() if ax is None else ax
+        f = self.bands["f_hz"].to_numpy()
+        a = self.bands["a_rms_m_s2"].to_numpy()
+        keep = a > 0
+        ax.loglog(f[keep], a[keep], "o", ms=4, color="0.2", label="band rms")
+        if f.size and math.isfinite(self.hours):
+            grid = np.geomspace(max(f.min(), F_RANGE_1974_HZ[0]), min(f.max(), F_RANGE_1974_HZ[1]), 200)
+            curve = iso2631_1974_fdp(grid, self.hours) * _BOUNDARY_FACTOR[self.boundary]
+            ax.loglog(grid, curve, "k--", lw=1.2, label=f"{self.boundary} boundary at {self}")
+        ax.set(xlabel="frequency (Hz)", ylabel="rms acceleration (m/s²)")
+        ax.legend(fontsize=7, loc="best")
+        return ax
 
     def __str__(self) -> str:
         if self.below_range:
@@ -254,7 +276,7 @@ def allowable_exposure_1974(
 
     The 1974 standard assesses a one-third-octave spectrum band by band: the
     exposure allowed is set by the band that comes closest to its curve. For
-    each band the boundary (:func:`iso2631_1974_fdp` times the factor of
+    each band the boundary (:func:`~hoverlib.ride.iso2631_1974_fdp` times the factor of
     ``boundary``) is inverted for the exposure time by the same log-log
     interpolation between the tabulated times.
 
@@ -315,3 +337,70 @@ def allowable_exposure_1974(
         return AllowableExposure(EXPOSURE_RANGE_1974_H[1], float(fi[i]), False, True, boundary, bands, excluded)
     i = int(np.nanargmin(hours))
     return AllowableExposure(float(hours[i]), float(fi[i]), False, False, boundary, bands, excluded)
+
+
+def assess_1974(
+    *,
+    psd: tuple[object, object] | None = None,
+    record: tuple[object, object] | None = None,
+    f_min_hz: float = F_RANGE_1974_HZ[0],
+    f_max_hz: float = F_RANGE_1974_HZ[1],
+    boundary: str = "fdp",
+    resolution: int = 40,
+) -> AllowableExposure:
+    """The ISO 2631:1974 assessment of a vertical vibration in one call: the exposure time it allows.
+
+    The one-third-octave band rms of the vibration (:func:`~hoverlib.ride.third_octave_from_psd` of a
+    power spectral density, or :func:`~hoverlib.ride.third_octave_spectrum` of a record), assessed band
+    by band against the boundary (:func:`~hoverlib.ride.allowable_exposure_1974`). The bands are those
+    whose centres lie in ``[f_min_hz, f_max_hz]``, by default the whole range of the
+    1974 curves (1-80 Hz); the data must cover them (a record sampled fast enough, a
+    density whose grid reaches the bands' edges), else the error says which bands to keep.
+
+    Parameters
+    ----------
+    psd : (f_hz, S), optional
+        A one-sided acceleration spectral density ((m/s^2)^2/Hz) on a strictly increasing
+        grid (Hz).
+    record : (t_s, a), optional
+        A uniformly sampled acceleration record (s, m/s^2). Give ``psd`` or ``record``.
+    f_min_hz, f_max_hz : float
+        The band centres assessed, inside 1-80 Hz.
+    boundary : {"fdp", "exposure limit", "reduced comfort"}
+    resolution : int
+        Frequency bins per band for a record (:func:`~hoverlib.ride.third_octave_spectrum`).
+
+    Returns
+    -------
+    AllowableExposure
+        The allowed exposure, the limiting band and the spectrum assessed (``.spectrum``);
+        ``.plot()`` draws the bands against the boundary.
+
+    Raises
+    ------
+    ValueError
+        If neither or both of ``psd`` and ``record`` are given, the band range is outside
+        1-80 Hz or beyond the data, and as the functions it calls.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from hoverlib import ride
+    >>> f = np.linspace(0.5, 100.0, 20000)
+    >>> r = ride.assess_1974(psd=(f, np.full(f.size, 0.1)))  # 0.1 (m/s^2)^2/Hz, flat
+    >>> print(r, "limited by the band at", round(r.limiting_f_hz, 1), "Hz")
+    5.3 h limited by the band at 7.9 Hz
+    """
+    if (psd is None) == (record is None):
+        raise ValueError("give the vibration as psd=(f_hz, S) or as record=(t_s, a), one of the two")
+    lo, hi = F_RANGE_1974_HZ
+    if _outside(np.array([f_min_hz, f_max_hz], dtype=float), lo, hi).any() or not f_min_hz <= f_max_hz:
+        raise ValueError(f"f_min_hz = {f_min_hz:g}, f_max_hz = {f_max_hz:g} Hz: the 1974 curves cover {lo:g}-{hi:g} Hz")
+    if psd is not None:
+        f, S = psd
+        spec = third_octave_from_psd(f, S, f_min_hz=f_min_hz, f_max_hz=f_max_hz)
+    else:
+        t, a = record
+        spec = third_octave_spectrum(t, a, f_min_hz=f_min_hz, f_max_hz=f_max_hz, resolution=resolution)
+    result = allowable_exposure_1974(spec.f_hz, spec.rms, boundary=boundary)
+    return replace(result, spectrum=spec)

@@ -9,17 +9,18 @@ ledger rows ``ch9.fig9_1.exposure.model.*``).
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
 
 from hoverlib import lti, ride
-from hoverlib.chapters.ch9.common import CASES, model, scaling
+from hoverlib.chapters.ch9.common import CASES, LEDGER, Inputs, model, scaling
 from hoverlib.craft import heave
-from hoverlib.ledger import register
+from hoverlib.ledger.report import fmt_sig
 from hoverlib.thesis import constants
-from hoverlib.thesis import parameters as P
 
 __all__ = [
     "WaveRun",
@@ -27,6 +28,9 @@ __all__ = [
     "Fig91",
     "fig_9_1",
     "allowable_exposures",
+    "levels_used",
+    "levels_table",
+    "exposure_table",
 ]
 
 
@@ -55,8 +59,8 @@ _DT = 1e-3  # model-scale sampling (s): 1 kHz keeps the 80 Hz band well below Ny
 _LEAD_S = 0.5
 
 
-@P.cache
-def wave_run(case: str) -> WaveRun:
+@functools.cache
+def wave_run(inputs: Inputs, case: str) -> WaveRun:
     """Simulate ``case`` over ``n_waves_10ft`` solid (1 - cos) 10 ft waves of height ``wave_height_cm``.
 
     The Chapter 6/7 wave input (:func:`hoverlib.craft.heave.wave_train`) at the arm
@@ -66,8 +70,8 @@ def wave_run(case: str) -> WaveRun:
     1 ms samples). The thesis prints neither the wave height nor the number of
     waves: both are parameters.
     """
-    height_ft = P.get("wave_height_cm") / 100.0 / heave.FT_M
-    n = int(P.get("n_waves_10ft"))
+    height_ft = inputs.wave_height_cm / 100.0 / heave.FT_M
+    n = inputs.n_waves_10ft
     speed = heave.ARM_SPEED_FT_S
     wavelength = constants.get("wave_length_long_ft")
     dur = _LEAD_S + n * wavelength / speed + 1.0
@@ -127,13 +131,13 @@ class Fig91:
         return ax
 
 
-@P.cache
-def fig_9_1() -> Fig91:
+@functools.cache
+def fig_9_1(inputs: Inputs) -> Fig91:
     """The spectra of Fig 9.1 for both cases, at model and full scale (rms over the passage)."""
-    sc = scaling()
+    sc = scaling(inputs)
     model_s, full_s = {}, {}
     for case in CASES:
-        t, a = wave_run(case).window()
+        t, a = wave_run(inputs, case).window()
         model_s[case] = ride.third_octave_spectrum(
             t, a, f_min_hz=_F_MODEL[0], f_max_hz=_F_MODEL[1], resolution=_BINS, label=case
         )
@@ -142,13 +146,61 @@ def fig_9_1() -> Fig91:
         full_s[case] = ride.third_octave_spectrum(
             t_full, a_full, f_min_hz=_F_MODEL[0], f_max_hz=f_hi, resolution=_BINS, label=case
         )
-    return Fig91(model_s, full_s, sc, float(P.get("exposure_h")))
+    return Fig91(model_s, full_s, sc, inputs.exposure_h)
 
 
-@P.cache
-def allowable_exposures() -> pd.DataFrame:
-    """Allowed exposure under the 1974 FDP boundary, off and on, for both views (bands below 1 Hz listed, not used)."""
-    fig = fig_9_1()
+def _check_word(public_check: str) -> str:
+    """``"unverified"``, or the document that states a level (its first words), from ``public_check``."""
+    if public_check.strip() == "unverified":
+        return "unverified"
+    doc = "RAE TR 76011" if "RAE TR 76011" in public_check else public_check.split(":")[0]
+    return f"{doc}, to two figures" if "two figures" in public_check else doc
+
+
+def levels_table() -> pd.DataFrame:
+    """The nine tabulated 1974 levels (4-8 Hz, m/s^2 rms) by exposure, with the document that checks each.
+
+    Column "checked by": the document whose text states the level, or "unverified"
+    (``public_check`` of ``data/iso2631_1974_fdp_levels.csv``; the searches are in ``data/README.md``).
+    """
+    levels = ride.load_iso2631_1974_levels()
+    return pd.DataFrame({
+        "exposure": levels["exposure"],
+        "level, 4-8 Hz (m/s²)": [f"{x:g}" for x in levels["a_flat_m_s2"]],
+        "checked by": [_check_word(c) for c in levels["public_check"]],
+    }).set_index("exposure")  # fmt: skip
+
+
+def levels_used(hours: float) -> str:
+    """The tabulated 1974 levels an allowed exposure of ``hours`` rests on, with what checks each.
+
+    The exposure is interpolated log-log between the two tabulated exposure times
+    around it (:func:`hoverlib.ride.allowable_exposure_1974`); an exposure beyond the
+    table rests on its end. Each level is named with its ``public_check``: the
+    document that states it, or "unverified" (``data/README.md``).
+    """
+    levels = ride.load_iso2631_1974_levels().sort_values("exposure_h")
+    t = levels["exposure_h"].to_numpy()
+    if not np.isfinite(hours) or hours >= t[-1]:
+        idx = [len(t) - 1]
+    elif hours <= t[0]:
+        idx = [0]
+    else:
+        j = int(np.searchsorted(t, hours))
+        idx = [j] if np.isclose(t[j], hours) else [j - 1, j]
+    return ", ".join(
+        f"{levels['exposure'].iloc[i]} ({_check_word(levels['public_check'].iloc[i])})" for i in idx
+    )
+
+
+@functools.cache
+def allowable_exposures(inputs: Inputs) -> pd.DataFrame:
+    """Allowed exposure under the 1974 FDP boundary, off and on, for both views (bands below 1 Hz listed, not used).
+
+    The column "rests on levels" names the tabulated levels each exposure is
+    interpolated from, with the document that checks each (:func:`levels_used`).
+    """
+    fig = fig_9_1(inputs)
     rows = []
     for view, spectra in (("model scale", fig.model), ("full scale", fig.full)):
         for case, spec in spectra.items():
@@ -159,6 +211,7 @@ def allowable_exposures() -> pd.DataFrame:
                 "view": view,
                 "case": case,
                 "allowed exposure (FDP)": str(res),
+                "rests on levels": levels_used(math.inf if res.above_range else res.hours),
                 "hours": res.hours,
                 "limiting band (Hz)": res.limiting_f_hz,
                 "mean square below 1 Hz (not assessed)": f"{100 * share:.0f} %",
@@ -167,13 +220,20 @@ def allowable_exposures() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _exposure(view: str, case: str) -> float:
-    t = allowable_exposures()
+def exposure_table(inputs: Inputs) -> pd.DataFrame:
+    """:func:`allowable_exposures` for the page: by view and case, the limiting band to two figures (Hz)."""
+    t = allowable_exposures(inputs).drop(columns=["_result", "hours"]).set_index(["view", "case"])
+    t["limiting band (Hz)"] = [fmt_sig(x, 2) for x in t["limiting band (Hz)"]]
+    return t
+
+
+def _exposure(inputs: Inputs, view: str, case: str) -> float:
+    t = allowable_exposures(inputs)
     res = t[(t.view == view) & (t.case == case)]["_result"].iloc[0]
     if res.below_range or res.above_range:
         raise ValueError(f"{view}, {case}: the allowed exposure is {res}, outside the 1974 range")
     return float(res.hours)
 
 
-register("ch9.fig9_1.exposure.model.off", lambda: _exposure("model scale", CASES[0]))
-register("ch9.fig9_1.exposure.model.on", lambda: _exposure("model scale", CASES[1]))
+LEDGER.register("ch9.fig9_1.exposure.model.off", lambda inputs: _exposure(inputs, "model scale", CASES[0]))
+LEDGER.register("ch9.fig9_1.exposure.model.on", lambda inputs: _exposure(inputs, "model scale", CASES[1]))
