@@ -70,3 +70,20 @@ def test_top_level_module_re_exports_explicitly(module: str) -> None:
         home = getattr(obj, "__module__", "")
         if inspect.isfunction(obj) or inspect.isclass(obj):
             assert home.startswith(("hoverlib.craft.", "hoverlib.book.")), f"{module}.{name} is defined in {home}"
+
+
+def test_no_module_imports_another_modules_private_name() -> None:
+    """A name with a leading underscore stays in its module: no ``from hoverlib.x import _name``."""
+    import ast
+    from pathlib import Path
+
+    root = Path(importlib.import_module("hoverlib").__file__).parent
+    crossing = [
+        f"{p.relative_to(root.parent)}: {n.module}.{a.name}"
+        for p in sorted(root.rglob("*.py"))
+        for n in ast.walk(ast.parse(p.read_text(encoding="utf-8")))
+        if isinstance(n, ast.ImportFrom) and (n.module or "").startswith("hoverlib")
+        for a in n.names
+        if a.name.startswith("_") and not a.name.startswith("__")
+    ]
+    assert not crossing, f"private names imported across modules: {crossing}"

@@ -35,9 +35,9 @@ from hoverlib.chapters.ch9.common import LEDGER, Inputs, beaufort_rows, scaling,
 from hoverlib.chapters.ch9.ride_index import (
     DESIGNS,
     RideDesign,
-    _di,
     design_problem,
     di_table,
+    discomfort_index,
     noise_index,
     ride_design,
 )
@@ -139,7 +139,7 @@ def _lag_di(inputs: Inputs, design_beaufort: int, sea_beaufort: int, reading: st
     if not lagged.stable:
         return math.nan
     f = sea_frequency_grid(inputs)
-    return _di(inputs, lagged.heave, f, sea_psd_hz(f, _sea(sea_beaufort)), None)
+    return discomfort_index(inputs, lagged.heave, f, sea_psd_hz(f, _sea(sea_beaufort)), None)
 
 
 def _noise(inputs: Inputs, lagged: LaggedDesign) -> float:

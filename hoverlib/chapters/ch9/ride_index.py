@@ -63,6 +63,7 @@ __all__ = [
     "ride_design",
     "design_cases",
     "di_table",
+    "discomfort_index",
     "design_stability",
     "di_design_sea_table",
     "noise_index",
@@ -338,9 +339,13 @@ def design_cases(inputs: Inputs, beaufort: int) -> dict[str, control.TransferFun
     }
 
 
-def _di(
+def discomfort_index(
     inputs: Inputs, sys_full: control.TransferFunction | None, f: np.ndarray, s: np.ndarray, averaged: bool | None
 ) -> float:
+    """Eq 9.3's ride discomfort index of the full-scale heave response ``sys_full`` over the sea PSD ``s`` at ``f``.
+
+    NaN for no response (a design that does not exist at these inputs).
+    """
     if sys_full is None:
         return math.nan
     g = transmissibility(inputs, sys_full, f, averaged)
@@ -365,7 +370,7 @@ def di_table(inputs: Inputs, averaged: bool | None = None) -> pd.DataFrame:
         s = sea_psd_hz(f, r.wave_height_m)
         row = {"Beaufort": int(r.beaufort), "h_w (m)": r.wave_height_m}
         for label, sys in design_cases(inputs, int(r.beaufort)).items():
-            row[label] = _di(inputs, sys, f, s, averaged)
+            row[label] = discomfort_index(inputs, sys, f, s, averaged)
         rows.append(row)
     return pd.DataFrame(rows).set_index("Beaufort")
 
@@ -427,7 +432,7 @@ def di_design_sea_table(inputs: Inputs) -> pd.DataFrame:
         row = {"Beaufort": b, DESIGNS[0]: own.loc[b, DESIGNS[0]], DESIGNS[1]: own.loc[b, DESIGNS[1]],
                "Wiener optimum (own sea)": own.loc[b, DESIGNS[2]]}
         for label, d in designs.items():
-            row[label] = _di(inputs, _closed(inputs, d, b), f, s, None)
+            row[label] = discomfort_index(inputs, _closed(inputs, d, b), f, s, None)
         rows.append(row)
     return pd.DataFrame(rows).set_index("Beaufort")
 
@@ -482,7 +487,7 @@ def noise_table(inputs: Inputs) -> pd.DataFrame:
         b = int(r.beaufort)
         d = ride_design(inputs, "Wiener", b)
         sea_part, noise = own.loc[b, DESIGNS[2]], noise_index(inputs, d)
-        di0 = _di(inputs, _closed(inputs, d0, b), f, sea_psd_hz(f, r.wave_height_m), None)
+        di0 = discomfort_index(inputs, _closed(inputs, d0, b), f, sea_psd_hz(f, r.wave_height_m), None)
         rows.append({"Beaufort": b, "D_i, sea (Eq 9.3)": sea_part, "noise part": noise,
                      "combined": math.hypot(sea_part, noise),
                      "noise part, W_f": noise_index(inputs, d, "motion sickness"),
@@ -580,8 +585,8 @@ def lambda_sweep(inputs: Inputs) -> LambdaSweep:
     for lam in LAMBDA_SWEEP:
         at_lam = inputs.replace(lam_design=lam)
         d = ride_design(at_lam, "Wiener", b0)
-        sea_di.append(_di(at_lam, _closed(at_lam, d, b0), f, s, None))
+        sea_di.append(discomfort_index(at_lam, _closed(at_lam, d, b0), f, s, None))
         noise.append(noise_index(at_lam, d) if d.noise is not None else math.nan)
     cases = design_cases(inputs, b0)
-    off, on = (_di(inputs, cases[k], f, s, None) for k in DESIGNS[:2])
+    off, on = (discomfort_index(inputs, cases[k], f, s, None) for k in DESIGNS[:2])
     return LambdaSweep(b0, np.array(LAMBDA_SWEEP), np.array(sea_di), np.array(noise), off, on)
