@@ -40,13 +40,13 @@ import pandas as pd
 
 from hoverlib.craft import lumped_parameter as lp
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
     "Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table", "eq_a5_exponent",
-    "lag_split", "CLAIMS", "KEY_ROWS", "claims", "TEN_TIMES_ROW",
+    "lag_split", "CLAIMS", "KEY_ROWS", "TEN_TIMES_ROW",
 ]  # fmt: skip
 
 
@@ -254,8 +254,3 @@ KEY_ROWS: tuple[str, ...] = (
     "appA.beta_el_required",
     "appA.eq_A5.exponent",
 )
-
-
-def claims(inputs: Inputs) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
-    return LEDGER.claims(CLAIMS, inputs)

@@ -37,7 +37,7 @@ import pandas as pd
 from hoverlib.craft import transmission_line as tl
 from hoverlib.craft.lumped_parameter import identified_rise_time, rise_time, table_5_1_resistance
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 from hoverlib.thesis.rounding import half_unit, propagate, tolerance
@@ -72,7 +72,6 @@ __all__ = [
     "compliant_walls",
     "CLAIMS",
     "KEY_ROWS",
-    "claims",
 ]
 
 @dataclass(frozen=True)
@@ -560,8 +559,3 @@ KEY_ROWS: tuple[str, ...] = (
     "appB.K_C.table5_1",
     row_id("tau_S", MODEL_COLUMN),
 )
-
-
-def claims(inputs: Inputs) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
-    return LEDGER.claims(CLAIMS, inputs)

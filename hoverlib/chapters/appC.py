@@ -28,13 +28,13 @@ from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import static_stiffness as static_stiffness_fit
 from hoverlib.craft.heave.waves import FT_M
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = ["Inputs", "LEDGER", "compare", "wave_factor_table", "lift_at", "static_stiffness", "static_wn",
            "static_table", "local_static_wn", "stiffness_table", "locked_cushion_lag",
-           "CLAIMS", "KEY_ROWS", "claims"]  # fmt: skip
+           "CLAIMS", "KEY_ROWS"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -242,8 +242,3 @@ KEY_ROWS: tuple[str, ...] = (
     "appC.static_stiffness",
     "appC.static_wn",
 )
-
-
-def claims(inputs: Inputs) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
-    return LEDGER.claims(CLAIMS, inputs)

@@ -40,7 +40,7 @@ import scipy.signal
 
 from hoverlib import lti
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults
+from hoverlib.ledger.claims import Claim, KeyResults
 from hoverlib.ledger.report import fmt_bound
 from hoverlib.lti import reference
 from hoverlib.lti.fractions import PartialFractions
@@ -67,7 +67,6 @@ __all__ = [
     "live_error_table",
     "CLAIMS",
     "KEY_ROWS",
-    "claims",
     "key_results_table",
     "key_results",
 ]
@@ -365,10 +364,6 @@ CLAIMS: tuple[Claim, ...] = (
 #: Appendix D prints no numbers, so the page has no ledger rows; its key results are :func:`key_results_table`.
 KEY_ROWS: tuple[str, ...] = ()
 
-
-def claims(inputs: Inputs | None = None) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
-    return LEDGER.claims(CLAIMS, inputs)
 
 
 def key_results_table(inputs: Inputs) -> pd.DataFrame:

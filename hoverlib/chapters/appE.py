@@ -26,7 +26,7 @@ from hoverlib.ident.experiment import random_binary_input
 from hoverlib.ident.parametrisation import Parametrisation
 from hoverlib.ident.search import minimize_powell_thesis
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable, KeyResults
+from hoverlib.ledger.claims import Claim, KeyResults
 from hoverlib.ledger.report import fmt_bound, fmt_count, fmt_sig
 from hoverlib.lti.factors import pole_error, siso_coefficients
 from hoverlib.thesis import models
@@ -43,7 +43,6 @@ __all__ = [
     "powell_comparison",
     "CLAIMS",
     "KEY_ROWS",
-    "claims",
     "key_results_table",
     "key_results",
     "scaling_table",
@@ -423,10 +422,6 @@ CLAIMS: tuple[Claim, ...] = (
 #: Appendix E prints no numbers, so the page has no ledger rows; its key results are :func:`key_results_table`.
 KEY_ROWS: tuple[str, ...] = ()
 
-
-def claims(inputs: Inputs | None = None) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
-    return LEDGER.claims(CLAIMS, inputs)
 
 
 def key_results_table(inputs: Inputs) -> pd.DataFrame:

@@ -34,12 +34,12 @@ import pandas as pd
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import static
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = ["Inputs", "LEDGER", "compare", "P_C_PA", "parameters_7_10", "volumes", "leakage_parameter",
-           "readings_table", "flat_plate_limit", "POLE_ROW", "CLAIMS", "KEY_ROWS", "claims"]  # fmt: skip
+           "readings_table", "flat_plate_limit", "POLE_ROW", "CLAIMS", "KEY_ROWS"]  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -211,8 +211,3 @@ KEY_ROWS: tuple[str, ...] = (
     "appF.V_c.geometric_plus_loop",
     "appF.G_orifice",
 )
-
-
-def claims(inputs: Inputs) -> ClaimsTable:
-    """The page's claims-and-verdicts table (``LEDGER.claims(CLAIMS, inputs)``)."""
-    return LEDGER.claims(CLAIMS, inputs)

@@ -36,7 +36,7 @@ from scipy.signal import BadCoefficients, tf2ss
 from hoverlib import wiener
 from hoverlib.craft.design_problem import DesignProblem
 from hoverlib.ledger import Chapter
-from hoverlib.ledger.claims import Claim, ClaimsTable, claims_table, rows_of
+from hoverlib.ledger.claims import Claim
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
@@ -45,7 +45,6 @@ __all__ = [
     "compare",
     "CLAIMS",
     "KEY_ROWS",
-    "claims",
     "design_problem",
     "TextbookCase",
     "textbook_case",
@@ -309,14 +308,3 @@ KEY_ROWS: tuple[str, ...] = (
     "appG.g8.ch8.column_c",
 )
 """The rows of the page's "Key results" box: G8's two-sided filter against the realisable optimum."""
-
-
-def claims(inputs: Inputs) -> ClaimsTable:
-    """The page's claims-and-verdicts table (:func:`hoverlib.ledger.claims.claims_table` of :data:`CLAIMS`).
-
-    As ``LEDGER.claims(CLAIMS, inputs)``, for a page whose claims may all be argued in
-    prose: the card of no rows is an empty one with the columns the table reads.
-    """
-    ids = rows_of(CLAIMS)
-    card = LEDGER.card(ids, inputs)[0] if ids else pd.DataFrame({"id": [], "status": []})
-    return claims_table(CLAIMS, card)

@@ -128,5 +128,5 @@ def test_working_rows_are_the_explained_ones() -> None:
 
 
 def test_claims_link_the_errata_at_the_anchors_sphinx_writes() -> None:
-    html_text = appB.claims(INPUTS).hoverlib_html
+    html_text = appB.LEDGER.claims(appB.CLAIMS, INPUTS).hoverlib_html
     assert 'href="errata.html#errata-appb-units"' in html_text and "errata-appB" not in html_text

@@ -81,7 +81,7 @@ def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
 
 
 def test_claims_carry_prose_verdicts_and_the_key_results_are_checks() -> None:
-    t = appD.claims(INPUTS)
+    t = appD.LEDGER.claims(appD.CLAIMS, INPUTS)
     assert len(t) == len(appD.CLAIMS) and appD.KEY_ROWS == ()
     assert all(c.verdict and not c.rows for c in appD.CLAIMS)
     k = appD.key_results_table(INPUTS)

@@ -146,7 +146,7 @@ def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
 
 
 def test_claims_carry_prose_verdicts_and_the_key_results_are_robust_checks() -> None:
-    t = appE.claims(appE.Inputs.build())
+    t = appE.LEDGER.claims(appE.CLAIMS, appE.Inputs.build())
     assert len(t) == len(appE.CLAIMS) and appE.KEY_ROWS == ()
     assert all(c.verdict and not c.rows for c in appE.CLAIMS)
     k = appE.key_results_table(appE.Inputs.build())["value"]

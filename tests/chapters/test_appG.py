@@ -81,7 +81,7 @@ def test_the_spectral_factor_of_chapter_8() -> None:
 
 
 def test_the_claims_table_of_a_page_argued_in_prose() -> None:
-    t = appG.claims(INPUTS)
+    t = appG.LEDGER.claims(appG.CLAIMS, INPUTS)
     assert len(t) == len(appG.CLAIMS)
     assert list(t["verdict"]).count("misprint") == 3
     assert 'href="errata.html#errata-appg-g8"' in t._repr_html_()  # the id Sphinx gives the label
