@@ -45,8 +45,8 @@ from hoverlib.thesis import data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
 __all__ = [
-    "Inputs", "LEDGER", "compare", "model", "beta_el_required", "readings_table", "dimension_table", "eq_a5_exponent",
-    "lag_split", "CLAIMS", "KEY_ROWS", "TEN_TIMES_ROW",
+    "Inputs", "LEDGER", "compare", "model", "beta_el_required", "matched_walls", "readings_table", "dimension_table",
+    "eq_a5_exponent", "lag_split", "CLAIMS", "KEY_ROWS", "TEN_TIMES_ROW",
 ]  # fmt: skip
 
 
@@ -81,6 +81,14 @@ def model(inputs: Inputs, reading: str = "absolute") -> lp.LumpedModel:
 def beta_el_required(inputs: Inputs) -> float:
     """Wall bulk modulus ``beta_el`` (Pa) that makes the absolute-pressure model as slow as the identified response."""
     return lp.wall_modulus_required(air_temperature_c=inputs.air_temperature_c)
+
+
+def matched_walls(inputs: Inputs) -> Inputs:
+    """``inputs`` with the wall compliance ``beta_ef / beta_el`` that makes the model as slow as the identified one.
+
+    ``beta_ef`` of Eq A8 with absolute pressure at the operating point, ``beta_el`` of :func:`beta_el_required`.
+    """
+    return inputs.replace(wall_compliance_ratio=lp.operating_air_modulus("absolute") / beta_el_required(inputs))
 
 
 def readings_table(inputs: Inputs) -> pd.DataFrame:

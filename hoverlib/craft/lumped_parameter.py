@@ -62,6 +62,7 @@ __all__ = [
     "NEAR_KPA",
     "ISA_TEMPERATURE_C",
     "operating_point",
+    "operating_air_modulus",
     "table_5_1_resistance",
     "appendix_a_model",
     "identified_rise_time",
@@ -335,8 +336,14 @@ def _flow_path(air_temperature_c: float) -> dict[str, float]:
             "volume_m3": float(tb["V_m3"])}  # fmt: skip
 
 
-def _air_modulus(reading: str) -> float:
-    """The air's bulk modulus of Eq A8 at the operating point, with absolute or (as printed) gauge pressure."""
+def operating_air_modulus(reading: str = "absolute") -> float:
+    """The air's bulk modulus ``beta_ef`` (Pa) of Eq A8 at :func:`operating_point`, absolute or (as printed) gauge.
+
+    Raises
+    ------
+    ValueError
+        for another ``reading``.
+    """
     if reading not in ("absolute", "gauge"):
         raise ValueError(f"reading must be 'absolute' or 'gauge', got {reading!r}")
     p_f, p_c = operating_point()
@@ -358,7 +365,7 @@ def appendix_a_model(reading: str = "absolute", *, air_temperature_c: float, wal
         for another ``reading``, a negative or non-finite ``wall_compliance_ratio``, or an
         air temperature below absolute zero.
     """
-    beta_ef = _air_modulus(reading)
+    beta_ef = operating_air_modulus(reading)
     if not (math.isfinite(wall_compliance_ratio) and wall_compliance_ratio >= 0):
         raise ValueError(f"wall_compliance_ratio must be finite and >= 0, got {wall_compliance_ratio!r}")
     beta_el = math.inf if wall_compliance_ratio == 0 else beta_ef / wall_compliance_ratio
@@ -375,7 +382,7 @@ def identified_rise_time() -> float:
 def wall_modulus_required(*, air_temperature_c: float) -> float:
     """Wall bulk modulus ``beta_el`` (Pa) that makes the absolute-pressure model as slow as the identified response."""
     return wall_modulus_for(identified_rise_time(), **_flow_path(air_temperature_c),
-                            beta_ef_pa=_air_modulus("absolute"))  # fmt: skip
+                            beta_ef_pa=operating_air_modulus("absolute"))  # fmt: skip
 
 
 def wall_modulus_matching(target_rise_time_s: float, *, air_temperature_c: float) -> float:
@@ -390,4 +397,5 @@ def wall_modulus_matching(target_rise_time_s: float, *, air_temperature_c: float
     ValueError
         if the target is not slower than the rigid-wall model, or not finite and positive.
     """
-    return wall_modulus_for(target_rise_time_s, **_flow_path(air_temperature_c), beta_ef_pa=_air_modulus("absolute"))
+    beta_ef = operating_air_modulus("absolute")
+    return wall_modulus_for(target_rise_time_s, **_flow_path(air_temperature_c), beta_ef_pa=beta_ef)

@@ -47,6 +47,12 @@ def test_wall_modulus_required_matches_the_identified_response() -> None:
     assert slowed.rise_time == pytest.approx(lp.identified_rise_time(), rel=1e-6)
 
 
+def test_matched_walls_are_the_walls_of_the_required_modulus() -> None:
+    p_f, p_c = lp.operating_point()
+    ratio = lp.air_bulk_modulus(p_f, p_c, p_atm_pa=101325.0) / appA.beta_el_required(INPUTS)
+    assert appA.matched_walls(INPUTS).wall_compliance_ratio == pytest.approx(ratio, rel=1e-12)
+
+
 def test_dimension_table_flags_only_a4() -> None:
     t = appA.dimension_table()
     assert list(t.index[~t["consistent"]]) == ["A4 as printed"]
