@@ -440,3 +440,105 @@ KEY_ROWS = (
     "ch5.eq5_3.h_max",
     "ch5.s5_1_6.wn_hull",
 )
+
+
+# --------------------------------------------------------------------------- figures
+
+#: The blade angles of Table 5.1 (deg), each drawn with its own marker so that the curves read in greyscale.
+ALPHAS = (0, 5, 10, 15, 20)
+_MARKERS = dict(zip(ALPHAS, "osv^D", strict=True))
+
+
+def _colors() -> dict[int, object]:
+    import matplotlib.pyplot as plt
+
+    return dict(zip(ALPHAS, plt.cm.viridis(np.linspace(0, 0.9, len(ALPHAS))), strict=True))
+
+
+def _axes(width: float, height: float):
+    import matplotlib.pyplot as plt
+
+    return plt.subplots(figsize=(width, height))
+
+
+def pressure_flow_figure(inputs: Inputs, alphas: tuple[int, ...]):
+    """Figs 5.1-5.2: fan, loop and cushion pressure of Table 5.1 against Q, one marker per blade angle.
+
+    With 20 deg among ``alphas``, the misprinted cell (h_n = +5 cm) is marked at its printed
+    Q and at the Q of Eq 5.1 (:func:`flow_check`).
+    """
+    t, colors = table(), _colors()
+    fig, ax = _axes(7, 4.8)
+    for alpha in alphas:
+        g = t[t.alpha_deg == alpha].sort_values("h_n_cm")  # joined in order of height
+        for col, ls, name in [("P_f_kPa", "-", "$P_f$ fan"), ("P_L_kPa", "--", "$P_L$ loop"),
+                              ("P_c_kPa", ":", "$P_c$ cushion")]:  # fmt: skip
+            ax.plot(g.Q_m3_s, g[col], _MARKERS[alpha] + ls, color=colors[alpha], ms=4, lw=0.8,
+                    label=f"{name}, α={alpha}°")  # fmt: skip
+        if alpha == 20:
+            c = flow_check(inputs, "table").set_index("id").loc[cell_id(5, 20)]
+            row = t[(t.h_n_cm == 5) & (t.alpha_deg == 20)].iloc[0]
+            for col in ("P_f_kPa", "P_L_kPa", "P_c_kPa"):
+                ax.plot(c.Q_printed, row[col], "o", mfc="none", mec="C3", ms=9)
+                ax.plot(c.Q_rebuilt, row[col], "x", color="C3", ms=8)
+            ax.text(0.02, 0.02, "red: cell h_n=+5, α=20° at its printed Q (○) and at Eq 5.1 (×)",
+                    transform=ax.transAxes, fontsize=8, color="C3")  # fmt: skip
+    ax.set(xlabel="flow rate Q (m$^3$/s)", ylabel="pressure (kPa)")
+    ax.legend(fontsize=7, ncol=2)
+    return fig
+
+
+def lift_pressure_figure(enlarged: bool = False):
+    """Fig 5.3a (or, ``enlarged``, 5.3b): lift against cushion pressure, each blade angle's straight-line fit.
+
+    Beside them the measured cushion area and the fit pooled over the higher pressures
+    (:func:`effective_area_fits`); the enlarged view shows the lower pressures without the fits.
+    """
+    t, colors, fits = table(), _colors(), effective_area_fits()
+    fp, pc = fits["pooled_high"], np.linspace(0, 3.2, 2)
+    fig, ax = _axes(6.5, 4.8)
+    for a in ALPHAS:
+        g, f = t[t.alpha_deg == a], fits[f"a{a}"]
+        ax.plot(g.P_c_kPa, g.L_kN, _MARKERS[a], color=colors[a], ms=4, label=f"α={a}°: A_e={f.area_m2:.2f} m²")
+        if not enlarged:
+            ax.plot(pc, f.intercept_kn + f.area_m2 * pc, "-", color=colors[a], lw=0.8)
+    ax.plot(pc, constants.CUSHION_AREA_M2 * pc, "k--", lw=1, label="L = 1.039 m² × P_c (measured cushion area)")
+    ax.plot(pc, fp.intercept_kn + fp.area_m2 * pc, "r-", lw=1, label=f"pooled fit P_c ≥ 1 kPa: {fp.area_m2:.2f} m²")
+    ax.set(xlabel="cushion pressure P_c (kPa)", ylabel="lift L (kN)")
+    if enlarged:
+        ax.set(xlim=(0, 1.3), ylim=(0, 1.6))
+    ax.legend(fontsize=7)
+    return fig
+
+
+def gap_figure(inputs: Inputs, x: str, y: str, *, joined: bool, xlabel: str, ylabel: str):
+    """One of Figs 5.4-5.8: columns ``x`` and ``y`` of :func:`hover_gaps` (Table 5.1 with the Eq 5.3 gap).
+
+    One marker per blade angle; ``joined`` draws each angle's points joined in order of height.
+    """
+    gaps, colors = hover_gaps(inputs), _colors()
+    fig, ax = _axes(6.5, 4.2)
+    for a in ALPHAS:
+        g = gaps[gaps.alpha_deg == a].sort_values("h_n_cm")
+        ax.plot(g[x], g[y], _MARKERS[a] + ("-" if joined else ""), color=colors[a], ms=4, label=f"α={a}°")
+    ax.set(xlabel=xlabel, ylabel=ylabel)
+    ax.legend(fontsize=7)
+    return fig
+
+
+def pc_map_figure(pc_map: static.PcMap, change: tuple[tuple[float, float], tuple[float, float]]):
+    """Eq 6.1 as a map: ``pc_map`` over blade angle and nominal height, the table's cells, and a ``change``.
+
+    ``change`` is ``((alpha_from, h_from), (alpha_to, h_to))``, drawn as a line of triangles.
+    """
+    t = table()
+    aa, hh = np.meshgrid(np.linspace(0, 20, 81), np.linspace(-4, 7, 89))
+    fig, ax = _axes(6.5, 4.5)
+    cs = ax.contourf(aa, hh, pc_map(aa, hh), levels=np.arange(0, 3.3, 0.25), cmap="viridis")
+    fig.colorbar(cs, label="cushion pressure P_c (kPa)")
+    ax.plot(t.alpha_deg, t.h_n_cm, "k.", ms=3, label="Table 5.1 cells")
+    (a0, h0), (a1, h1) = change
+    ax.plot([a0, a1], [h0, h1], "r^-", label=f"{a0:g}° → {a1:g}° at constant P_c")
+    ax.set(xlabel="blade angle α (deg)", ylabel="nominal height h_n (cm)")
+    ax.legend(fontsize=8, loc="lower right")
+    return fig

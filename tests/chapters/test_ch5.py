@@ -136,3 +136,20 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_figures_draw_every_blade_angle_and_mark_the_misprinted_cell() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    inputs = ch5.Inputs.build()
+    fig = ch5.pressure_flow_figure(inputs, (15, 20))
+    lines = fig.axes[0].lines
+    assert len(lines) == 2 * 3 + 6  # two angles x three pressures, then the cell at its printed Q and at Eq 5.1
+    c = ch5.flow_check(inputs, "table").set_index("id").loc[ch5.cell_id(5, 20)]
+    assert {float(ln.get_xdata()[0]) for ln in lines[6:]} == {float(c.Q_printed), float(c.Q_rebuilt)}
+    gap = ch5.gap_figure(inputs, "h_cm", "L_kN", joined=False, xlabel="h", ylabel="L")
+    assert [ln.get_label() for ln in gap.axes[0].lines] == [f"α={a}°" for a in ch5.ALPHAS]
+    plt.close("all")
