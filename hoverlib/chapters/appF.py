@@ -38,7 +38,8 @@ from hoverlib.ledger.claims import Claim
 from hoverlib.thesis import constants, data, models
 from hoverlib.thesis.parameters import Inputs as PageInputs
 
-__all__ = ["Inputs", "LEDGER", "compare", "P_C_PA", "parameters_7_10", "volumes", "leakage_parameter",
+__all__ = ["Inputs", "LEDGER", "compare", "P_C_PA", "parameters_7_10", "volumes", "volume_for_pole",
+           "leakage_parameter",
            "readings_table", "flat_plate_limit", "POLE_ROW", "CLAIMS", "KEY_ROWS"]  # fmt: skip
 
 
@@ -92,6 +93,27 @@ def volumes(inputs: Inputs) -> dict[str, float]:
         "geometric: A_e x 8.89 cm": cushion,
         "geometric + plenum and loop (Table B)": cushion + loop,
     }
+
+
+def _pair_7_10() -> np.ndarray:
+    """The monic complex pair of Eq 7.10, ``[1, 9.6, 576]``: its characteristic cubic divided by ``(s + 1000)``."""
+    return np.polydiv(models.C_7_10, [1.0, 1000.0])[0]
+
+
+def volume_for_pole(inputs: Inputs, poles: np.ndarray) -> np.ndarray:
+    """The cushion volume (m^3) implied through F.1 by Eq 7.10's pair with its real pole moved to each of ``poles``.
+
+    ``(s + p)(s^2 + 9.6 s + 576)`` inverted for ``C_B`` with the measured ``A_e`` (as
+    :func:`parameters_7_10`), then ``V_c = gamma (P_c + P_A)/C_B``: the volume scales as
+    ``1/(576 + 9.6 p)``, so a pole the records do not determine leaves the volume open.
+    """
+    pair = _pair_7_10()
+    gamma = constants.get("gamma")
+    return np.array([
+        chv.cushion_volume(chv.physical_parameters(np.polymul([1.0, p], pair), inputs.effective_area_m2,
+                                                   inputs.craft_mass_kg).C_B, P_C_PA, _p_atm(), gamma)
+        for p in np.asarray(poles, dtype=float)
+    ])  # fmt: skip
 
 
 def leakage_parameter() -> float:
@@ -148,7 +170,7 @@ def flat_plate_limit(inputs: Inputs) -> pd.DataFrame:
     to first order in ``1/p``.
     """
     p = parameters_7_10(inputs)
-    pair, _ = np.polydiv(models.C_7_10, [1.0, 1000.0])
+    pair = _pair_7_10()
     flat = (p.area_m2**2 / (-p.R * p.mass_kg), p.area_m2 * p.G / (-p.R * p.mass_kg))
     out = pd.DataFrame(
         {"Eq 7.10": [float(pair[1]), float(pair[2])], "flat plate": list(flat)},

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 from bad_input import Case, check
 
@@ -78,3 +79,11 @@ def test_the_pole_claim_carries_chapter_7s_verdict() -> None:
     card, _ = ch7.LEDGER.card([appF.POLE_ROW])
     claim = next(c for c in appF.CLAIMS if c.errata == "errata-eq-7-10-pole-1000")
     assert claim.verdict == card["status"].iloc[0]
+
+
+def test_volume_for_pole_scales_as_one_over_576_plus_9_6_p() -> None:
+    inputs = appF.Inputs.build()
+    p = np.array([200.0, 1000.0, 5000.0])
+    v = appF.volume_for_pole(inputs, p)
+    assert v[1] == pytest.approx(appF.volumes(inputs)["Eq 7.10, A_e measured, F.1"], rel=1e-12)
+    assert v * (576 + 9.6 * p) == pytest.approx(np.full(3, v[1] * (576 + 9.6e3)), rel=1e-12)
