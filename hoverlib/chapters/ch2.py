@@ -58,6 +58,7 @@ __all__ = [
     "inner_loop",
     "inner_loop_table",
     "craft_cushion",
+    "heave_mode",
     "system",
     "sensitivity",
     "equivalent_pressure_gain",
@@ -240,6 +241,12 @@ def craft_cushion(inputs: Inputs, flexible: bool = False):
     """Fig 2.5 with the rigid (default) or flexible skirt."""
     b = blocks(inputs, flexible)
     return cs.craft_cushion(b["G_ch"], b["G_hc"])
+
+
+def heave_mode(inputs: Inputs) -> float:
+    """The natural frequency (rad/s) of the heave mode: the complex pole pair of Fig 2.5's craft-cushion dynamics."""
+    poles = control.poles(craft_cushion(inputs))
+    return float(np.abs(poles[np.abs(poles.imag) > 0][0]))
 
 
 def system(inputs: Inputs, k_p: float | None = None, k_a: float | None = None, flexible: bool = False):

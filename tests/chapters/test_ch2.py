@@ -101,3 +101,7 @@ BAD_INPUT = [
 @pytest.mark.parametrize("case", BAD_INPUT, ids=lambda c: c.id)
 def test_bad_input_names_the_problem(case: Case, tmp_path: Path) -> None:
     check(case, tmp_path)
+
+
+def test_heave_mode_is_eq_7_10s_pair() -> None:
+    assert ch2.heave_mode(ch2.Inputs.build()) == pytest.approx(576**0.5, rel=1e-9)
