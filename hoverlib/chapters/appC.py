@@ -22,7 +22,6 @@ from typing import ClassVar
 
 import numpy as np
 import pandas as pd
-from scipy.stats import linregress
 
 from hoverlib.craft import compressible_heave as chv
 from hoverlib.craft import static_stiffness as static_stiffness_fit
@@ -83,45 +82,43 @@ def lift_at(alpha_deg: float) -> pd.DataFrame:
     """Lift (kN) of Table 5.1 against ``h_n`` at ``alpha_deg``, interpolated linearly between printed angles."""
     if not (0 <= alpha_deg <= 20) or not math.isfinite(alpha_deg):
         raise ValueError(f"alpha_deg must lie in [0, 20], got {alpha_deg!r}")
-    t = data.load_table_5_1()
-    piv = t.pivot(index="h_n_cm", columns="alpha_deg", values="L_kN").sort_index()
-    angles = piv.columns.to_numpy(dtype=float)
-    lift = np.array([np.interp(alpha_deg, angles, row) for row in piv.to_numpy()])
-    return pd.DataFrame({"h_n_cm": piv.index.to_numpy(), "L_kN": lift})
+    d = static_stiffness_fit.at_blade_angle(data.load_table_5_1(), alpha_deg)
+    return pd.DataFrame({"h_n_cm": d.index.to_numpy(), "L_kN": d["L_kN"].to_numpy()})
 
 
-@functools.cache
-def static_stiffness(inputs: Inputs) -> tuple[float, float]:
-    """``(k, standard error)`` (N/m): minus the least-squares slope of lift on ``h_n`` at ``static_blade_angle_deg``.
+def _stiffness(inputs: Inputs, alpha_deg: float) -> static_stiffness_fit.HeaveStiffness:
+    """Minus the least-squares slope of lift on ``h_n`` at ``alpha_deg`` over every printed height, with the mass.
 
     Over every printed height (Chapter 5's :func:`hoverlib.chapters.ch5.heave_stiffness`
     fits only the heights about the hover point, and so reads a stiffer craft).
     """
     t = data.load_table_5_1()
     heights = (float(t["h_n_cm"].min()), float(t["h_n_cm"].max()))
-    k = static_stiffness_fit.heave_stiffness(t, inputs.static_blade_angle_deg, inputs.craft_mass_kg, heights)
+    return static_stiffness_fit.heave_stiffness(t, alpha_deg, inputs.craft_mass_kg, heights)
+
+
+@functools.cache
+def static_stiffness(inputs: Inputs) -> tuple[float, float]:
+    """``(k, standard error)`` (N/m) at ``static_blade_angle_deg``, over every printed height (:func:`_stiffness`)."""
+    k = _stiffness(inputs, inputs.static_blade_angle_deg)
     return k.stiffness_n_m, k.stderr_n_m
 
 
 def static_wn(inputs: Inputs) -> tuple[float, float]:
     """``(omega, standard error)`` (rad/s) of ``(k/m)^1/2`` with the mass ``craft_mass_kg``."""
-    k, sk = static_stiffness(inputs)
-    w = math.sqrt(k / inputs.craft_mass_kg)
-    return w, 0.5 * w * sk / k
+    k = _stiffness(inputs, inputs.static_blade_angle_deg)
+    return k.natural_frequency, k.frequency_stderr
 
 
 def static_table(inputs: Inputs) -> pd.DataFrame:
-    """Local and global static stiffness and natural frequency at every printed blade angle."""
-    t = data.load_table_5_1()
-    m = inputs.craft_mass_kg
+    """Static stiffness over every printed height and its natural frequency, at every printed blade angle."""
     rows = {}
-    for a, g in t.groupby("alpha_deg"):
-        g = g.sort_values("h_n_cm")
-        r = linregress(g["h_n_cm"] / 100, 1e3 * g["L_kN"])
+    for a in sorted(data.load_table_5_1()["alpha_deg"].unique()):
+        k = _stiffness(inputs, a)
         rows[f"α = {a}°"] = {
-            "k (kN/m)": -r.slope / 1e3,
-            "± (kN/m)": r.stderr / 1e3,
-            "ω = (k/m)^½ (rad/s)": math.sqrt(-r.slope / m),
+            "k (kN/m)": k.stiffness_n_m / 1e3,
+            "± (kN/m)": k.stderr_n_m / 1e3,
+            "ω = (k/m)^½ (rad/s)": k.natural_frequency,
         }
     return pd.DataFrame(rows).T
 
