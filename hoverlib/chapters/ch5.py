@@ -481,9 +481,11 @@ def pressure_flow_figure(inputs: Inputs, alphas: tuple[int, ...]):
             for col in ("P_f_kPa", "P_L_kPa", "P_c_kPa"):
                 ax.plot(c.Q_printed, row[col], "o", mfc="none", mec="C3", ms=9)
                 ax.plot(c.Q_rebuilt, row[col], "x", color="C3", ms=8)
-            ax.text(0.02, 0.02, "red: cell h_n=+5, α=20° at its printed Q (○) and at Eq 5.1 (×)",
-                    transform=ax.transAxes, fontsize=8, color="C3")  # fmt: skip
+            ax.text(0.02, 0.97, "red: cell h_n=+5, α=20° at its printed Q (○) and at Eq 5.1 (×)",
+                    transform=ax.transAxes, fontsize=8, color="C3", va="top")  # above the legend, clear of the data
     ax.set(xlabel="flow rate Q (m$^3$/s)", ylabel="pressure (kPa)")
+    if 20 in alphas:
+        ax.set_ylim(top=1.12 * ax.get_ylim()[1])  # room for the red note above the data
     ax.legend(fontsize=7, ncol=2)
     return fig
 
