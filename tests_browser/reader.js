@@ -81,8 +81,16 @@
     t.querySelectorAll("td, th").forEach((cell) => {
       const walker = document.createTreeWalker(cell, NodeFilter.SHOW_TEXT);
       for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-        if (n.parentElement.closest("mjx-container, code, pre")) continue;
+        if (n.parentElement.closest("mjx-container, pre")) continue;
         const s = n.nodeValue;
+        if (n.parentElement.closest("code")) {
+          // an API member's name in the reference's tables: whole, never broken inside a word
+          if (!n.parentElement.closest("table.autosummary td:first-child")) continue;
+          for (const mm of s.matchAll(/[A-Za-z0-9]{3,}/g)) {
+            if (lines(n, mm.index, mm.index + mm[0].length) > 1) add("word-broken", `"${mm[0]}" in "${short(cell.textContent).slice(0, 50)}"`);
+          }
+          continue;
+        }
         for (const mm of s.matchAll(/(?<![\w.\-−])[−\-+]?\d[\d.,]*\d(?:[eE][+\-]?\d+)?(?:\s?±\s?\d[\d.]*(?:[eE][+\-]?\d+)?)?/g)) {
           if (mm[0].length > 2 && lines(n, mm.index, mm.index + mm[0].length) > 1) add("number-broken", `"${mm[0]}" in "${short(cell.textContent).slice(0, 50)}"`);
         }

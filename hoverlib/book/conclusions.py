@@ -370,18 +370,19 @@ def flagged(inputs: Inputs) -> pd.DataFrame:
 
 
 def flagged_summary(inputs: Inputs, max_ids: int = 3) -> MarkdownText:
-    """:func:`flagged` grouped by conclusion and errata entry, as a MyST table linking each entry."""
+    """:func:`flagged` by conclusion, each a MyST table of its errata entries, their statuses and rows (linked)."""
     f = flagged(inputs).reset_index()
-    lines = ["| conclusion | errata entry | status | rows |", "|---|---|---|---|"]
-    for (key, errata), g in f.groupby(["conclusion", "errata"], sort=False):
-        ids = list(g["id"])
-        shown = ", ".join(f"`{i}`" for i in ids[:max_ids])
-        if len(ids) > max_ids:
-            shown += f" and {len(ids) - max_ids} more"
-        entry = f"{{ref}}`{errata}`" if errata else "—"
-        statuses = ", ".join(sorted(set(g["status"])))
-        lines.append(f"| {key} | {entry} | {statuses} | {shown} |")
-    return MarkdownText("\n".join(lines))
+    lines: list[str] = []
+    for key, c in f.groupby("conclusion", sort=False):
+        lines += ["", f"**{key}**", "", "| errata entry | status | rows |", "|---|---|---|"]
+        for errata, g in c.groupby("errata", sort=False):
+            ids = list(g["id"])
+            shown = ", ".join(f"{{row}}`{i}`" for i in ids[:max_ids])  # each linked to its Scorecard row
+            if len(ids) > max_ids:
+                shown += f" and {len(ids) - max_ids} more"
+            entry = f"{{ref}}`{errata}`" if errata else "—"
+            lines.append(f"| {entry} | {', '.join(sorted(set(g['status'])))} | {shown} |")
+    return MarkdownText("\n".join(lines).strip())
 
 
 # --------------------------------------------------------------------------- the page pattern: claims, key results
